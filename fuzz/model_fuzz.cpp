@@ -1,4 +1,4 @@
-// Fuzzes the model.yml reader (our ccvfh node checks on top of OpenCV's FileStorage). The
+// Fuzzes the model.yml reader (checksum, then our ccvfh node checks on top of OpenCV's FileStorage). The
 // bytes go through a file because loadClassifier, like the tools, takes a path.
 #include <cstddef>
 #include <cstdint>

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "io/atomic_file.hpp"
+#include "io/content_hash.hpp"
 #include "io/csv.hpp"
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
@@ -23,30 +24,19 @@ std::string shortest(double v) {
 
 }  // namespace
 
-std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t h) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < size; ++i) {
-    h ^= p[i];
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 nlohmann::json fileIdentity(const fs::path& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw io::InputError(path, "cannot be read", "check the path");
-  std::uint64_t h = 14695981039346656037ull;
+  std::uint64_t h = io::kFnv1a64Basis;
   std::uintmax_t size = 0;
   std::vector<char> buf(1 << 16);
   while (f) {
     f.read(buf.data(), static_cast<std::streamsize>(buf.size()));
     const auto n = static_cast<std::size_t>(f.gcount());
-    h = fnv1a64(buf.data(), n, h);
+    h = io::fnv1a64(buf.data(), n, h);
     size += n;
   }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return {{"path", path.string()}, {"size", size}, {"fnv1a64", hex}};
+  return {{"path", path.string()}, {"size", size}, {"fnv1a64", io::hex64(h)}};
 }
 
 std::optional<ClassificationMetrics> scoreReport(const ClassifyReport& r) {

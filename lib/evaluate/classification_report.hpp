@@ -13,11 +13,9 @@
 
 namespace ccvfh::evaluate {
 
-// Which file an output was computed from: path, size and a 64-bit FNV-1a hash of the content
-// (Fowler, Noll, Vo; offset basis 14695981039346656037, prime 1099511628211; the test checks the
-// published test vectors). Enough to tell two inputs apart, not a cryptographic signature.
+// Which file an output was computed from: path, size and the 64-bit FNV-1a hash of the content
+// (io/content_hash.hpp).
 nlohmann::json fileIdentity(const std::filesystem::path& path);
-std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t h = 14695981039346656037ull);
 
 struct PredictionRow {
   std::string id, label, predicted;

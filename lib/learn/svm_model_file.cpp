@@ -1,12 +1,15 @@
 // model.yml: OpenCV's own SVM node ("opencv_ml_svm", as SVM::save writes it) next to a "ccvfh"
-// node with everything needed to refuse wrong features and to reproduce the training.
+// node with everything needed to refuse wrong features and to reproduce the training, and a
+// checksum of the whole text as the ccvfh node's last key.
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <opencv2/core.hpp>
 
 #include "io/atomic_file.hpp"
+#include "io/content_hash.hpp"
 #include "io/input_error.hpp"
 #include "learn/svm_classifier.hpp"
 
@@ -14,8 +17,13 @@ namespace ccvfh::learn {
 namespace fs = std::filesystem;
 namespace {
 
-const char* const kFormat = "ccvfh-model/1";
+const char* const kFormat = "ccvfh-model/2";
 const std::string kJsonPrefix = "json:";
+// The checksum is FNV-1a over the file's bytes with its own 16 hex digits read as zeros, so it
+// is written in place after FileStorage has produced the text.
+const std::string kChecksumKey = "content_checksum";
+const std::string kChecksumPrefix = "fnv1a64:";
+const std::string kChecksumPlaceholder = "0000000000000000";
 
 bool isJson(const fs::path& p) {
   std::string ext = p.extension().string();
@@ -90,8 +98,12 @@ void saveClassifier(const fs::path& path, const SvmClassifier& m) {
   }
   f << "]";
   f << "}";
+  f << kChecksumKey.c_str() << kChecksumPrefix + kChecksumPlaceholder;
   f << "}";
-  io::writeFileAtomic(path, f.releaseAndGetString());
+  std::string text = f.releaseAndGetString();
+  const std::size_t at = text.rfind(kChecksumPrefix + kChecksumPlaceholder) + kChecksumPrefix.size();
+  text.replace(at, kChecksumPlaceholder.size(), io::hex64(io::fnv1a64(text.data(), text.size())));
+  io::writeFileAtomic(path, text);
 }
 
 namespace {
@@ -144,31 +156,49 @@ void checkSvmNode(const cv::FileNode& svm, const fs::path& path) {
   }
 }
 
-// OpenCV's YAML/JSON parser reads C strings: a NUL byte inside the file makes it loop forever
-// (found by fuzz/model_fuzz.cpp). A model file is text; refuse control bytes before parsing.
-void refuseBinary(const fs::path& path) {
+std::string readModelText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  char buf[65536];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    for (std::streamsize i = 0; i < in.gcount(); ++i) {
-      const unsigned char c = static_cast<unsigned char>(buf[i]);
-      if (c < 0x20 && c != '\n' && c != '\r' && c != '\t')
-        throw io::InputError(path, "is not a text file (control byte " + std::to_string(c) + ")",
-                             "the model file is damaged; re-train it with ccvfh-train");
-    }
-    if (!in) break;
+  if (!in) throw io::InputError(path, "cannot be read", "check the path and its permissions");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw io::InputError(path, "cannot be read", "check the path and its permissions");
+  return text;
+}
+
+// OpenCV 4.6's YAML/JSON parser trusts its input: fuzzing found NUL bytes and mangled
+// indentation that make it loop forever, besides gigabyte allocations and stray exceptions.
+// A model is a file ccvfh-train wrote, so any damage shows as a checksum mismatch, and the
+// damaged text never reaches OpenCV's parser. The node checks below remain for files whose
+// checksum was forged by hand.
+void checkChecksum(const std::string& text, const fs::path& path) {
+  const std::string redo = "the model file is damaged or was edited; re-train it with ccvfh-train";
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 && c != '\n' && c != '\r' && c != '\t')
+      throw io::InputError(path, "is not a text file (control byte " + std::to_string(c) + ")", redo);
   }
+  const std::size_t key = text.rfind(kChecksumKey);
+  const std::size_t value = key == std::string::npos ? key : text.find(kChecksumPrefix, key);
+  if (value == std::string::npos || value - key > kChecksumKey.size() + 8 ||
+      value + kChecksumPrefix.size() + kChecksumPlaceholder.size() > text.size())
+    throw io::InputError(path, "has no ccvfh/" + kChecksumKey + " (not written by this ccvfh-train, or damaged)", redo);
+  const std::size_t digits = value + kChecksumPrefix.size();
+  const std::string stored = text.substr(digits, kChecksumPlaceholder.size());
+  std::string zeroed = text;
+  zeroed.replace(digits, kChecksumPlaceholder.size(), kChecksumPlaceholder);
+  if (stored != io::hex64(io::fnv1a64(zeroed.data(), zeroed.size())))
+    throw io::InputError(path, "does not match its checksum (ccvfh/" + kChecksumKey + ")", redo);
 }
 
 SvmClassifier readClassifierFile(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw io::InputError(path, "does not exist", "train one with ccvfh-train");
-  refuseBinary(path);
+  const std::string text = readModelText(path);
+  checkChecksum(text, path);
   cv::FileStorage f;
   // OpenCV's parser throws cv::Exception on most damage, but std::length_error / bad_alloc on some
   // (found by fuzz/model_fuzz.cpp: a mangled string length), so everything is caught here.
   try {
-    f.open(path.string(), cv::FileStorage::READ);
+    f.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
   } catch (const std::exception&) {
     throw io::InputError(path, "is not a readable OpenCV YAML/JSON file", "train one with ccvfh-train");
   }

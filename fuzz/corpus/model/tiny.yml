@@ -36,7 +36,7 @@ opencv_ml_svm:
              -1., -1.0812161886454451e-01, -9.8989079833779900e-02 ]
          index: [ 0, 1, 2, 3, 4, 5 ]
 ccvfh:
-   format: ccvfh-model/1
+   format: ccvfh-model/2
    descriptor: t
    dimension: 2
    parameters: "json:{}"
@@ -140,3 +140,4 @@ ccvfh:
                - 1.
                - 1.
             mean_score: 1.
+   content_checksum: "fnv1a64:2357e0bfe489d618"

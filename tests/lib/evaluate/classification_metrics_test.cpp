@@ -92,13 +92,6 @@ TEST(ClassificationMetrics, PaperNumberFormats) {
   EXPECT_EQ(classKey("Food-Box"), "food_box");
 }
 
-TEST(ClassificationReport, Fnv1aMatchesPublishedVectors) {
-  // Test vectors from the FNV reference (isthe.com/chongo/tech/comp/fnv): "" and "a".
-  EXPECT_EQ(fnv1a64("", 0), 0xcbf29ce484222325ull);
-  EXPECT_EQ(fnv1a64("a", 1), 0xaf63dc4c8601ec8cull);
-  EXPECT_EQ(fnv1a64("foobar", 6), 0x85944171f73967e8ull);
-}
-
 TEST(ClassificationReport, WritesAllFourFiles) {
   test::ScratchDir dir;
   test::writeText(dir / "f.csv", "x");

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "io/content_hash.hpp"
+
 #include "blobs.hpp"
 #include "io/input_error.hpp"
 #include "support/test_support.hpp"
@@ -159,14 +161,46 @@ TEST(SvmClassifier, DamagedModelFileIsAnInputError) {
   EXPECT_THROW(loadClassifier(dir / "absent.yml"), io::InputError);
 }
 
-// Regressions found by fuzz/model_fuzz.cpp: OpenCV trusts the counts and sizes it reads, so a
-// damaged count once made ccvfh-eval allocate 24 GB, and a mangled node made OpenCV throw
-// std::length_error / cv::Exception past our checks.
+// A model file carries "content_checksum: fnv1a64:<16 hex>", the FNV-1a of the whole text with
+// those digits read as zeros (docs/learn.md). Re-stamping a damaged text imitates a file forged
+// by hand, which is the only way damage can get past the checksum to OpenCV's parser.
+std::string restamped(std::string text) {
+  const std::size_t at = text.rfind("fnv1a64:") + 8;
+  text.replace(at, 16, "0000000000000000");
+  text.replace(at, 16, io::hex64(io::fnv1a64(text.data(), text.size())));
+  return text;
+}
+
+const std::string kTinyModel = std::string(CCVFH_SOURCE_DIR) + "/fuzz/corpus/model/tiny.yml";
+
+TEST(SvmClassifier, AnyChangedByteIsAChecksumMismatch) {
+  test::ScratchDir dir;
+  const std::string good = test::readText(kTinyModel);
+  EXPECT_NO_THROW(loadClassifier(kTinyModel));
+  EXPECT_EQ(restamped(good), good);
+  for (const std::size_t at : {std::size_t{0}, good.size() / 3, good.find("sv_count: 6") + 10, good.size() - 3}) {
+    std::string bad = good;
+    bad[at] = bad[at] == '7' ? '8' : '7';
+    test::writeText(dir / "d.yml", bad);
+    try {
+      loadClassifier(dir / "d.yml");
+      ADD_FAILURE() << "byte " << at << " changed, yet the model loaded";
+    } catch (const io::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
+    }
+  }
+  test::writeText(dir / "cut.yml", good.substr(0, good.size() / 2));  // truncated: no checksum left
+  EXPECT_THROW(loadClassifier(dir / "cut.yml"), io::InputError);
+}
+
+// Regressions found by fuzz/model_fuzz.cpp before the checksum existed: OpenCV trusts the counts
+// and sizes it reads, so a damaged count once made ccvfh-eval allocate 24 GB, and a mangled node
+// made OpenCV throw std::length_error / cv::Exception past our checks. Still refused when the
+// checksum is forged.
 TEST(SvmClassifier, DamagedCountsAndSizesAreInputErrorsNotAllocations) {
   test::ScratchDir dir;
-  const std::string good = test::readText(std::string(CCVFH_SOURCE_DIR) + "/fuzz/corpus/model/tiny.yml");
+  const std::string good = test::readText(kTinyModel);
   ASSERT_NE(good.find("sv_count: 6"), std::string::npos);
-  EXPECT_NO_THROW(loadClassifier(std::string(CCVFH_SOURCE_DIR) + "/fuzz/corpus/model/tiny.yml"));
   const std::pair<const char*, const char*> damage[] = {
       {"sv_count: 6", "sv_count: ]6"},        {"sv_count: 6", "sv_count: 2000000000"},
       {"sv_total: 6", "sv_total: -1"},        {"rows: 2", "rows: 2000000000"},
@@ -174,13 +208,13 @@ TEST(SvmClassifier, DamagedCountsAndSizesAreInputErrorsNotAllocations) {
   for (const auto& [from, to] : damage) {
     std::string bad = good;
     bad.replace(bad.find(from), std::string(from).size(), to);
-    test::writeText(dir / "d.yml", bad);
+    test::writeText(dir / "d.yml", restamped(bad));
     EXPECT_THROW(loadClassifier(dir / "d.yml"), io::InputError) << to;
   }
   std::string nul = good;  // NUL bytes once made OpenCV's parser loop forever
   nul[8] = '\0';
   nul[20] = '\0';
-  test::writeText(dir / "nul.yml", nul);
+  test::writeText(dir / "nul.yml", restamped(nul));
   EXPECT_THROW(loadClassifier(dir / "nul.yml"), io::InputError);
 }
 

@@ -100,16 +100,30 @@ TEST(Robustness, KilledWriterLeavesOnlyCompleteFiles) {
 namespace ccvfh {
 namespace {
 
-// A damaged model.yml on which OpenCV 4.6's YAML parser loops forever (found by fuzzing): the
-// tool's watchdog turns it into one error line and exit 2 instead of a hang.
-TEST(Robustness, ModelThatHangsOpenCvsParserIsExit2) {
-  test::ScratchDir dir;
+test::CommandResult classifyWith(const std::string& model_file, const test::ScratchDir& dir) {
   test::writeText(dir / "f.csv", "id,label,t_000,t_001\na,x,0,1\n");
-  const auto r = test::runTool("ccvfh-eval", "classify --model " +
-                                                 test::shellQuote(std::string(CCVFH_SOURCE_DIR) +
-                                                                  "/tests/tools/robustness/data/opencv-yaml-hang.yml") +
-                                                 " " + test::shellQuote((dir / "f.csv").string()) + " --output " +
-                                                 test::shellQuote((dir / "out").string()));
+  return test::runTool("ccvfh-eval", "classify --model " +
+                                         test::shellQuote(std::string(CCVFH_SOURCE_DIR) + "/tests/tools/robustness/data/" +
+                                                          model_file) +
+                                         " " + test::shellQuote((dir / "f.csv").string()) + " --output " +
+                                         test::shellQuote((dir / "out").string()));
+}
+
+// A damaged model.yml on which OpenCV 4.6's YAML parser loops forever (found by fuzzing): the
+// checksum refuses it before OpenCV's parser sees it.
+TEST(Robustness, ModelThatHangsOpenCvsParserIsRefusedByItsChecksum) {
+  test::ScratchDir dir;
+  const auto r = classifyWith("opencv-yaml-hang.yml", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("content_checksum"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "predictions.csv"));
+}
+
+// The same file with its checksum forged reaches OpenCV's parser: the tool's watchdog turns the
+// endless loop into one error line and exit 2 instead of a hang.
+TEST(Robustness, ModelWithAForgedChecksumThatHangsOpenCvIsStoppedByTheWatchdog) {
+  test::ScratchDir dir;
+  const auto r = classifyWith("opencv-yaml-hang-forged-checksum.yml", dir);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("could not be parsed"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "predictions.csv"));
