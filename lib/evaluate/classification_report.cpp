@@ -116,14 +116,19 @@ cv::Mat drawConfusionMatrix(const ClassificationMetrics& m, const std::string& t
 void writeClassifyOutputs(const fs::path& dir, const ClassifyReport& r,
                           const std::optional<ClassificationMetrics>& metrics) {
   io::ensureDirectory(dir);
-  io::writeFileAtomic(dir / "predictions.csv", predictionsCsv(r));
-  if (!metrics) return;
-  io::writeJsonFile(dir / "metrics.json", metricsJson(r, *metrics));
-  io::writeFileAtomic(dir / "table.md", "# Classification results\n\n" + paperStyleTable(*metrics, r.descriptor));
+  if (!metrics) {
+    io::writeFileAtomic(dir / "predictions.csv", predictionsCsv(r));
+    return;
+  }
   const cv::Mat img = drawConfusionMatrix(*metrics, r.descriptor + ": confusion matrix");
-  io::writeAtomicVia(dir / "confusion.png", [&](const fs::path& tmp) {
-    if (!cv::imwrite(tmp.string(), img)) throw io::InputError(tmp, "cv::imwrite failed", "check the folder");
-  });
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", img, png)) throw io::InputError(dir / "confusion.png", "cannot be encoded", "report this as a bug");
+  // One set: a full disk leaves the previous four files or none, never a mix of two runs.
+  // metrics.json last, because the pipeline scripts take it as the sign that the step is done.
+  io::writeFilesAtomic({{dir / "predictions.csv", predictionsCsv(r)},
+                        {dir / "table.md", "# Classification results\n\n" + paperStyleTable(*metrics, r.descriptor)},
+                        {dir / "confusion.png", std::string(png.begin(), png.end())},
+                        {dir / "metrics.json", metricsJson(r, *metrics).dump(2) + "\n"}});
 }
 
 }  // namespace ccvfh::evaluate

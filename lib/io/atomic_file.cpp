@@ -45,7 +45,10 @@ void ensureDirectory(const fs::path& dir) {
                      "choose a writable --output location");
 }
 
-void writeFileAtomic(const fs::path& path, std::string_view content) {
+namespace {
+
+// The temporary half of writeFileAtomic: returns the temporary file, complete, or throws.
+fs::path writeTemporary(const fs::path& path, std::string_view content) {
   const fs::path tmp = temporaryNameFor(path);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f)
@@ -63,7 +66,25 @@ void writeFileAtomic(const fs::path& path, std::string_view content) {
     throw InputError(path, std::string("write failed: ") + std::strerror(saved_errno),
                      "check free disk space");
   }
-  renameInto(tmp, path);
+  return tmp;
+}
+
+}  // namespace
+
+void writeFileAtomic(const fs::path& path, std::string_view content) {
+  renameInto(writeTemporary(path, content), path);
+}
+
+void writeFilesAtomic(const std::vector<std::pair<fs::path, std::string>>& files) {
+  std::vector<fs::path> tmps;
+  try {
+    for (const auto& [path, content] : files) tmps.push_back(writeTemporary(path, content));
+  } catch (...) {
+    std::error_code ec;
+    for (const fs::path& t : tmps) fs::remove(t, ec);
+    throw;
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) renameInto(tmps[i], files[i].first);
 }
 
 void writeAtomicVia(const fs::path& path, const std::function<void(const fs::path&)>& write) {

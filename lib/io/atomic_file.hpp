@@ -5,12 +5,20 @@
 // not fsync'ed: the guarantee is against a killed process, not against a power cut.
 #include <filesystem>
 #include <functional>
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace ccvfh::io {
 
 // Writes `content` to `path` atomically. Throws InputError when the folder cannot be written.
 void writeFileAtomic(const std::filesystem::path& path, std::string_view content);
+
+// Writes files that belong together (a CSV and its sidecar): every temporary file is complete
+// before the first rename, so a full disk leaves the previous pair, or none, never a mix. The
+// renames happen in the given order.
+void writeFilesAtomic(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 // Calls `write(tmp)` with a temporary path next to `path`, then renames it to `path`.
 // For writers that only take a file name (PCL, OpenCV). If `write` throws or the result is

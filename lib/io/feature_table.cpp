@@ -54,9 +54,9 @@ void writeFeatureTable(const fs::path& csv, const FeatureTable& t, const nlohman
   side["dimension"] = t.dimension;
   side["parameters"] = t.parameters;
   side["rows"] = t.rows();
-  // Sidecar first: a reader that finds the CSV can rely on the sidecar being there already.
-  writeJsonFile(fs::path(csv.string() + ".json"), side);
-  writeFileAtomic(csv, out);
+  // Both complete before either is renamed (a full disk leaves no sidecar of a CSV that is not
+  // there); sidecar renamed first: a reader that finds the CSV can rely on its sidecar.
+  writeFilesAtomic({{fs::path(csv.string() + ".json"), side.dump(2) + "\n"}, {csv, std::move(out)}});
 }
 
 FeatureTable readFeatureTable(const fs::path& csv) {

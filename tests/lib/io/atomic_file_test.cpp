@@ -31,6 +31,21 @@ TEST(AtomicFile, UnwritableFolderIsInputError) {
   EXPECT_THROW(writeFileAtomic("/proc/ccvfh-cannot-write/x.txt", "x"), InputError);
 }
 
+TEST(AtomicFile, FilesThatBelongTogetherAreWrittenAllOrNone) {
+  ScratchDir dir;
+  test::writeText(dir / "f.csv.json", "old sidecar");
+  test::writeText(dir / "f.csv", "old csv");
+  // The second file cannot be written: the first must keep its old content.
+  EXPECT_THROW(writeFilesAtomic({{dir / "f.csv.json", "new sidecar"}, {dir / "absent" / "f.csv", "new csv"}}), InputError);
+  EXPECT_EQ(test::readText(dir / "f.csv.json"), "old sidecar");
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir.path())) files += e.is_regular_file();
+  EXPECT_EQ(files, 2u);  // no temporary left behind
+  writeFilesAtomic({{dir / "f.csv.json", "new sidecar"}, {dir / "f.csv", "new csv"}});
+  EXPECT_EQ(test::readText(dir / "f.csv.json"), "new sidecar");
+  EXPECT_EQ(test::readText(dir / "f.csv"), "new csv");
+}
+
 TEST(JsonFile, BrokenJsonIsInputError) {
   ScratchDir dir;
   test::writeText(dir / "r.json", "{\"a\": ");

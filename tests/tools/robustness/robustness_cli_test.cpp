@@ -6,6 +6,7 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "io/cloud_io.hpp"
 #include "io/feature_table.hpp"
@@ -127,6 +128,89 @@ TEST(Robustness, ModelWithAForgedChecksumThatHangsOpenCvIsStoppedByTheWatchdog) 
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("could not be parsed"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "predictions.csv"));
+}
+
+}  // namespace
+}  // namespace ccvfh
+
+namespace ccvfh {
+namespace {
+namespace fs = std::filesystem;
+
+// A tiny tmpfs mounted over a scratch folder: the only way to make "disk full" happen for real.
+// Needs root (CAP_SYS_ADMIN); elsewhere the test skips and says so.
+class SmallDisk {
+ public:
+  SmallDisk(const fs::path& dir, const char* size) : dir_(dir) {
+    fs::create_directories(dir_);
+    mounted_ = std::system(("mount -t tmpfs -o size=" + std::string(size) + " tmpfs " + test::shellQuote(dir_.string()) +
+                            " 2>/dev/null")
+                               .c_str()) == 0;
+  }
+  ~SmallDisk() {
+    if (mounted_) std::system(("umount -l " + test::shellQuote(dir_.string())).c_str());
+  }
+  bool mounted() const { return mounted_; }
+
+ private:
+  fs::path dir_;
+  bool mounted_ = false;
+};
+
+// What a full disk must leave behind: nothing under a temporary name, and every file under a
+// final name complete (a PCD that reads, JSON that parses, a CSV that ends with a newline), and
+// no features sidecar without its CSV.
+void expectOnlyCompleteFiles(const fs::path& root, const std::string& tool) {
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (!e.is_regular_file()) continue;
+    const fs::path p = e.path();
+    EXPECT_NE(p.filename().string()[0], '.') << tool << " left a temporary file: " << p;
+    if (p.extension() == ".pcd") EXPECT_NO_THROW(io::loadCloud(p)) << tool << ": " << p;
+    if (p.extension() == ".json") EXPECT_NO_THROW((void)nlohmann::json::parse(test::readText(p))) << tool << ": " << p;
+    if (p.string().size() > 9 && p.string().substr(p.string().size() - 9) == ".csv.json")
+      EXPECT_TRUE(fs::exists(p.string().substr(0, p.string().size() - 5))) << tool << " left a sidecar without its CSV: " << p;
+    if (p.extension() == ".csv") {
+      const std::string t = test::readText(p);
+      EXPECT_TRUE(!t.empty() && t.back() == '\n') << tool << ": " << p;
+    }
+  }
+}
+
+TEST(Robustness, FullDiskIsExit2WithOneLineAndLeavesNoPartialFile) {
+  test::ScratchDir dir;
+  SmallDisk disk(dir / "disk", "12k");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a small tmpfs here (needs root): full disk not tested";
+  writeCloud(dir / "c.pcd", 400, false);
+  writeCloud(dir / "d.pcd", 400, false);
+  const auto scenes = test::runTool("ccvfh-synth", "scenes --count 1 --output " + test::shellQuote((dir / "scenes").string()));
+  ASSERT_EQ(scenes.exit_code, 0) << scenes.err;
+  const std::string set = test::shellQuote((dir / "set").string());
+  const std::string features = test::shellQuote((dir / "f.csv").string());
+  const std::string model = test::shellQuote((dir / "m.yml").string());
+  for (const auto& [tool, args] : {std::pair<const char*, std::string>{"ccvfh-synth", "objects --frames-per-video 3 --instances 1 --output " + set},
+                                   {"ccvfh-describe", set + "/rgbd-dataset --jobs 2 --output " + features},
+                                   {"ccvfh-train", features + " --folds 2 --output " + model}})
+    ASSERT_EQ(test::runTool(tool, args).exit_code, 0) << tool;
+  const std::string out = (dir / "disk").string();
+  const std::string clouds = test::shellQuote((dir / "c.pcd").string()) + " " + test::shellQuote((dir / "d.pcd").string());
+  const std::pair<const char*, std::string> runs[] = {
+      {"ccvfh-describe", clouds + " --output " + test::shellQuote(out + "/f.csv")},
+      {"ccvfh-segment", test::shellQuote((dir / "scenes" / "scene_000.pcd").string()) + " --overlay " +
+                            test::shellQuote(out + "/seg/overlay.png") + " --output " + test::shellQuote(out + "/seg")},
+      {"ccvfh-synth", "objects --frames-per-video 2 --instances 1 --output " + test::shellQuote(out + "/set")},
+      {"ccvfh-train", features + " --folds 2 --output " + test::shellQuote(out + "/m.yml")},
+      {"ccvfh-eval", "classify --model " + model + " " + features + " --output " + test::shellQuote(out + "/eval")},
+  };
+  for (const auto& [tool, args] : runs) {
+    const auto r = test::runTool(tool, args);
+    EXPECT_EQ(r.exit_code, 2) << tool << ": " << r.err;
+    EXPECT_EQ(errorLines(r.err), 1) << tool << ": " << r.err;
+    EXPECT_NE(r.err.find("space"), std::string::npos) << tool << ": " << r.err;
+    expectOnlyCompleteFiles(out, tool);
+    EXPECT_FALSE(fs::exists(out + "/eval/metrics.json") || fs::exists(out + "/eval/predictions.csv"))
+        << "ccvfh-eval wrote part of its set";
+    std::system(("rm -rf " + test::shellQuote(out) + "/* " + test::shellQuote(out) + "/.[!.]*").c_str());
+  }
 }
 
 }  // namespace
