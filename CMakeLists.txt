@@ -25,6 +25,14 @@ if(CCVFH_SANITIZE)
 endif()
 # Never -ffast-math: the Washington clouds pack colour into subnormal floats (see lib/io).
 
+# Debian's PCL is built as C++14 (PCLConfig.cmake: cxx_std_14), where EIGEN_MAKE_ALIGNED_OPERATOR_NEW
+# gives PCL's classes their own operator new/delete (Eigen's aligned_malloc/free). Under C++17 Eigen
+# leaves the macro empty, so code compiled here freed objects that PCL had allocated with the global
+# delete (and template instances shared with PCL, such as shared_ptr deleters, did the same inside
+# PCL): harmless with glibc, but an ODR mismatch that ASan reports as alloc-dealloc-mismatch. Keep
+# PCL's C++14 layout of those operators everywhere.
+add_compile_definitions(EIGEN_HAS_CXX17_OVERALIGN=0)
+
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Debian's VTK 9 (pulled in by PCL's config) exports VTK::mpi, whose link interface names

@@ -83,7 +83,7 @@ std::vector<unsigned char> decodeData(const std::string& bytes, const PcdHeader&
       throw InputError(path, "is truncated: the header promises " + std::to_string(n) + " points (" +
                                  std::to_string(aos.size()) + " bytes) but only " + std::to_string(available) +
                                  " bytes follow", "re-export or re-download the file");
-    std::memcpy(aos.data(), data, aos.size());
+    if (!aos.empty()) std::memcpy(aos.data(), data, aos.size());  // no memcpy from/to null for 0 points
   } else if (h.data == "binary_compressed") {
     if (available < 8) throw InputError(path, "is truncated inside its compressed block", "re-export the file");
     std::uint32_t csize = 0, usize = 0;

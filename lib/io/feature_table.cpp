@@ -30,7 +30,7 @@ std::string featureColumnName(const std::string& descriptor, std::size_t i) {
   return base + "_" + num;
 }
 
-void writeFeatureTable(const fs::path& csv, const FeatureTable& t, const nlohmann::json& extra_sidecar) {
+std::string featureTableCsv(const FeatureTable& t) {
   std::string out;
   out.reserve(t.values.size() * 8 + 64);
   out += "id,label";
@@ -49,6 +49,11 @@ void writeFeatureTable(const fs::path& csv, const FeatureTable& t, const nlohman
     }
     out += "\n";
   }
+  return out;
+}
+
+void writeFeatureTable(const fs::path& csv, const FeatureTable& t, const nlohmann::json& extra_sidecar) {
+  std::string out = featureTableCsv(t);
   nlohmann::json side = extra_sidecar;
   side["descriptor"] = t.descriptor;
   side["dimension"] = t.dimension;

@@ -26,6 +26,9 @@ struct FeatureTable {
 // Column name of bin `i`, e.g. color_cvfh_007 (the descriptor name with '-' as '_').
 std::string featureColumnName(const std::string& descriptor, std::size_t i);
 
+// The CSV text alone (for --output -, where no sidecar can sit beside it).
+std::string featureTableCsv(const FeatureTable& table);
+
 // Writes the CSV and the sidecar atomically. Floats use the shortest text that reads back to the
 // same float, so outputs are byte-identical across runs and machines.
 void writeFeatureTable(const std::filesystem::path& csv, const FeatureTable& table,

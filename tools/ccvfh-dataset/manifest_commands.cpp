@@ -8,15 +8,9 @@
 #include "io/atomic_file.hpp"
 #include "io/dataset_manifest.hpp"
 #include "io/input_error.hpp"
+#include "output_file.hpp"
 
 namespace ccvfh::tools {
-
-namespace {
-void writeTo(const std::string& output, const std::string& text) {
-  if (output == "-") std::fputs(text.c_str(), stdout);
-  else io::writeFileAtomic(output, text);
-}
-}  // namespace
 
 DatasetCommand addCheckCommand(CLI::App& parent) {
   auto files = std::make_shared<std::vector<std::string>>();
@@ -45,7 +39,7 @@ DatasetCommand addArchivesCommand(CLI::App& parent) {
     for (const auto& a : m.archives)
       out << a.instance << '\t' << a.category << '\t' << a.archive << '\t' << m.archive_base_url << '/' << a.archive
           << '\t' << (a.bytes ? std::to_string(*a.bytes) : "-") << '\t' << a.sha256.value_or("-") << '\n';
-    writeTo("-", out.str());
+    writeOutput("-", out.str());
     return 0;
   };
   return c;
@@ -67,7 +61,7 @@ DatasetCommand addSelectCommand(CLI::App& parent) {
     if (!a->link_into.empty()) io::linkSelection(clouds, a->link_into);
     std::ostringstream out;
     for (const auto& cl : clouds) out << cl.category << '\t' << cl.path.string() << '\n';
-    writeTo(a->output, out.str());
+    writeOutput(a->output, out.str());
     spdlog::info("selected {} clouds in {} categories", clouds.size(), m.categories.size());
     return 0;
   };
@@ -90,7 +84,7 @@ DatasetCommand addGetCommand(CLI::App& parent) {
         throw io::InputError(a->manifest, "has no key \"" + a->key + "\"", "see data-manifests/schema");
       v = &(*v)[part];
     }
-    writeTo("-", (v->is_string() ? v->get<std::string>() : v->dump()) + "\n");
+    writeOutput("-", (v->is_string() ? v->get<std::string>() : v->dump()) + "\n");
     return 0;
   };
   return c;

@@ -5,7 +5,9 @@
 #include "describe/batch.hpp"
 #include "describe/plot.hpp"
 #include "describe_options.hpp"
+#include "io/feature_table.hpp"
 #include "io/input_error.hpp"
+#include "output_file.hpp"
 #include "progress_bar.hpp"
 #include "tool_runner.hpp"
 
@@ -23,7 +25,7 @@ int main(int argc, char** argv) {
   d::BatchOptions batch;
   ccvfh::tools::DescriptorFlags flags, plot_flags;
   app.add_option("inputs", inputs, "PCD files, folders of PCDs, segments folders or Washington-layout datasets");
-  app.add_option("--output", output, "features CSV (a .json sidecar is written next to it)");
+  app.add_option("--output", output, "features CSV (a .json sidecar is written next to it); - for stdout, no sidecar");
   app.add_option("--label", label, "label for inputs that have none of their own");
   app.add_option("--jobs", batch.jobs, "worker threads (output is identical for any value)")->capture_default_str();
   app.add_flag("--strict", batch.strict, "stop (exit 2) at an unusable cloud instead of skipping it");
@@ -58,7 +60,8 @@ int main(int argc, char** argv) {
     for (const auto& s : r.skipped) spdlog::warn("skipped {}: {}", s.id, s.reason);
     nlohmann::json extra = {{"tool", "ccvfh-describe"}, {"skipped", nlohmann::json::array()}};
     for (const auto& s : r.skipped) extra["skipped"].push_back({{"id", s.id}, {"reason", s.reason}});
-    ccvfh::io::writeFeatureTable(output, r.table, extra);
+    if (output == "-") ccvfh::tools::writeOutput("-", ccvfh::io::featureTableCsv(r.table));  // rows to read, not to train on
+    else ccvfh::io::writeFeatureTable(output, r.table, extra);
     if (r.table.rows() == 0) spdlog::warn("no object could be described: {} is empty", output.string());
     spdlog::info("described {} of {} objects ({} skipped) with {} in {:.2f} s", r.table.rows(), items.size(),
                  r.skipped.size(), opt.descriptor, ccvfh::tools::elapsedSeconds());

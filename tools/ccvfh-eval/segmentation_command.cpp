@@ -9,6 +9,7 @@
 #include "io/cloud_io.hpp"
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
+#include "output_file.hpp"
 
 namespace ccvfh::tools {
 namespace {
@@ -43,8 +44,7 @@ EvalCommand addSegmentationCommand(CLI::App& parent) {
       scenes.push_back(std::move(s));
     }
     const nlohmann::json j = evaluate::segmentationMetricsJson(scenes);
-    if (args->output == "-") std::cout << j.dump(2) << "\n";
-    else io::writeJsonFile(args->output, j);
+    writeOutput(args->output, j.dump(2) + "\n");
     const auto& o = j["overall"];
     spdlog::info("{} scene(s): {} objects, {} segments, F1 {}", scenes.size(), o["objects"].get<std::size_t>(),
                  o["segments"].get<std::size_t>(), o["f1"].dump());

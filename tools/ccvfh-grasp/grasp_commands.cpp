@@ -6,19 +6,13 @@
 
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
+#include "output_file.hpp"
 #include "tool_runner.hpp"
 
 namespace ccvfh::tools {
 namespace {
 
-void writeOutput(const std::string& output, const nlohmann::json& j) {
-  if (output == "-") {
-    const std::string text = j.dump(2) + "\n";
-    std::fwrite(text.data(), 1, text.size(), stdout);
-  } else {
-    io::writeJsonFile(output, j);
-  }
-}
+void writeJsonOutput(const std::string& output, const nlohmann::json& j) { writeOutput(output, j.dump(2) + "\n"); }
 
 }  // namespace
 
@@ -32,7 +26,7 @@ int runPlan(const GraspCli& cli) {
   const auto predictions = grasp::readPredictions(cli.predictions);
   const nlohmann::json inputs = {{"segments", cli.segments}, {"predictions", cli.predictions}, {"robot", cli.robot}};
   const nlohmann::json plan = grasp::planGrasps(scenes, predictions, robot, cli.plan, inputs);
-  writeOutput(cli.output, plan);
+  writeJsonOutput(cli.output, plan);
   for (const auto& w : plan["warnings"]) spdlog::warn("{}", w.get<std::string>());
   for (const auto& o : plan["objects"])
     if (o["status"] != "planned")
@@ -62,7 +56,7 @@ int runCheck(const GraspCli& cli) {
 }
 
 int runPrintRobot(const GraspCli& cli) {
-  writeOutput(cli.output.empty() ? "-" : cli.output, grasp::robotToJson(grasp::defaultRobot(cli.print_robot)));
+  writeJsonOutput(cli.output.empty() ? "-" : cli.output, grasp::robotToJson(grasp::defaultRobot(cli.print_robot)));
   return 0;
 }
 

@@ -63,6 +63,19 @@ TEST(DescribeCli, WashingtonLayoutIsDeterministicOverJobs) {
   EXPECT_EQ(t.parameters.at("cvfh_reduction"), "weighted-mean");
 }
 
+TEST(DescribeCli, OutputDashWritesTheSameCsvToStdoutAndNoSidecar) {
+  test::ScratchDir dir;
+  const fs::path root = makeDataset(dir);
+  const auto file = dir / "f.csv";
+  auto to_file = runTool("ccvfh-describe", shellQuote(root.string()) + " --output " + shellQuote(file.string()) + " -q");
+  ASSERT_EQ(to_file.exit_code, 0) << to_file.err;
+  auto to_stdout = runTool("ccvfh-describe", shellQuote(root.string()) + " --output - --jobs 2");
+  ASSERT_EQ(to_stdout.exit_code, 0) << to_stdout.err;
+  EXPECT_EQ(to_stdout.out, test::readText(file));  // logs went to stderr only
+  EXPECT_FALSE(fs::exists("-.json"));
+  EXPECT_FALSE(fs::exists("-"));
+}
+
 TEST(DescribeCli, OtherDescriptorsLabelsAndStockPcl) {
   test::ScratchDir dir;
   io::saveCloud(dir / "one.pcd", halfCylinder(0.05f, 120, 7));

@@ -165,10 +165,16 @@ void expectOnlyCompleteFiles(const fs::path& root, const std::string& tool) {
     if (!e.is_regular_file()) continue;
     const fs::path p = e.path();
     EXPECT_NE(p.filename().string()[0], '.') << tool << " left a temporary file: " << p;
-    if (p.extension() == ".pcd") EXPECT_NO_THROW(io::loadCloud(p)) << tool << ": " << p;
-    if (p.extension() == ".json") EXPECT_NO_THROW((void)nlohmann::json::parse(test::readText(p))) << tool << ": " << p;
-    if (p.string().size() > 9 && p.string().substr(p.string().size() - 9) == ".csv.json")
-      EXPECT_TRUE(fs::exists(p.string().substr(0, p.string().size() - 5))) << tool << " left a sidecar without its CSV: " << p;
+    if (p.extension() == ".pcd") {
+      EXPECT_NO_THROW(io::loadCloud(p)) << tool << ": " << p;
+    }
+    if (p.extension() == ".json") {
+      EXPECT_FALSE(nlohmann::json::parse(test::readText(p), nullptr, false).is_discarded()) << tool << ": " << p;
+    }
+    const std::string name = p.string();
+    if (name.size() > 9 && name.substr(name.size() - 9) == ".csv.json") {
+      EXPECT_TRUE(fs::exists(name.substr(0, name.size() - 5))) << tool << " left a sidecar without its CSV: " << p;
+    }
     if (p.extension() == ".csv") {
       const std::string t = test::readText(p);
       EXPECT_TRUE(!t.empty() && t.back() == '\n') << tool << ": " << p;
