@@ -68,11 +68,11 @@ NeighbourSearch::NeighbourSearch(const Surface& s, const std::vector<std::uint8_
       mode_ = Mode::kGrid;  // no usable pixels (or absurd ones): fall back to the exact grid
     } else {
       px0_ = x0; py0_ = y0; pw_ = x1 - x0 + 1; ph_ = y1 - y0 + 1;
-      image_.assign(static_cast<std::size_t>(pw_) * ph_, -1);
+      image_.assign(static_cast<std::size_t>(pw_) * ph_, PixelCell{Eigen::Vector3f::Zero(), -1});
       for (std::size_t i = 0; i < n; ++i) {
         if (!isActive(i) || s.pixel_x[i] < 0 || s.pixel_y[i] < 0) continue;
         auto& slot = image_[static_cast<std::size_t>(s.pixel_y[i] - py0_) * pw_ + (s.pixel_x[i] - px0_)];
-        if (slot < 0) slot = static_cast<std::int32_t>(i);  // duplicate pixel: the first point wins
+        if (slot.index < 0) slot = {s.points[i], static_cast<std::int32_t>(i)};  // duplicate pixel: the first point wins
       }
       return;
     }
@@ -149,12 +149,20 @@ void NeighbourSearch::findPixel(std::size_t i, std::vector<std::uint32_t>& out) 
   const int steps = half / stride;
   auto consider = [&](int x, int y) {
     if (x < 0 || x >= pw_ || y < 0 || y >= ph_) return;
-    const std::int32_t j = image_[static_cast<std::size_t>(y) * pw_ + x];
-    if (j >= 0 && (s_.points[static_cast<std::size_t>(j)] - p).squaredNorm() <= radius2_)
-      out.push_back(static_cast<std::uint32_t>(j));
+    const PixelCell& c = image_[static_cast<std::size_t>(y) * pw_ + x];
+    if (c.index >= 0 && (c.point - p).squaredNorm() <= radius2_) out.push_back(static_cast<std::uint32_t>(c.index));
   };
-  for (int dy = -steps; dy <= steps; ++dy)
-    for (int dx = -steps; dx <= steps; ++dx) consider(u + dx * stride, v + dy * stride);
+  // The samples inside the image, in the same order as testing every one of them: rows from
+  // top to bottom, left to right.
+  const int dy0 = std::max(-steps, -(v / stride)), dy1 = std::min(steps, (ph_ - 1 - v) / stride);
+  const int dx0 = std::max(-steps, -(u / stride)), dx1 = std::min(steps, (pw_ - 1 - u) / stride);
+  for (int dy = dy0; dy <= dy1; ++dy) {
+    const PixelCell* row = image_.data() + static_cast<std::size_t>(v + dy * stride) * pw_ + u;
+    for (int dx = dx0; dx <= dx1; ++dx) {
+      const PixelCell& c = row[dx * stride];
+      if (c.index >= 0 && (c.point - p).squaredNorm() <= radius2_) out.push_back(static_cast<std::uint32_t>(c.index));
+    }
+  }
   // The strided samples alone reach only the pixels congruent to (u, v) modulo the stride: a
   // region grown over them would split into stride^2 interleaved lattices. The 8 adjacent
   // pixels join the lattices.

@@ -63,7 +63,13 @@ class NeighbourSearch {
   std::vector<std::uint32_t> sorted_;       // active point indices grouped by cell
   // pixel
   int px0_ = 0, py0_ = 0, pw_ = 0, ph_ = 0;
-  std::vector<std::int32_t> image_;         // point index per pixel, -1 empty
+  // The point itself is stored per pixel, not only its index: the window is read row by row,
+  // and fetching each candidate from s_.points was most of the time spent in normals.
+  struct PixelCell {
+    Eigen::Vector3f point;
+    std::int32_t index = -1;  // -1: empty pixel
+  };
+  std::vector<PixelCell> image_;
 };
 
 // The neighbour strategy for a surface: pixel when it has pixel coordinates and `allow_pixels`.

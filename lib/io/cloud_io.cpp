@@ -1,6 +1,7 @@
 #include "io/cloud_io.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -39,7 +40,11 @@ std::string readWholeFile(const fs::path& path) {
 }
 
 // Stores one ASCII token into the binary layout of field `f` at `dst`.
-bool storeToken(const char* begin, const PcdField& f, unsigned char* dst) {
+bool isTokenEnd(char c) { return c == '\0' || c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+// The C library's conversions: accept what from_chars does not ("+1", hex floats) and report
+// subnormal floats as ERANGE while returning them exactly.
+bool storeTokenSlow(const char* begin, const PcdField& f, unsigned char* dst) {
   char* end = nullptr;
   if (f.type == 'F') {
     errno = 0;
@@ -69,7 +74,31 @@ bool storeToken(const char* begin, const PcdField& f, unsigned char* dst) {
     if (f.size < 8 && (v > lim || v < -lim - 1)) return false;
     std::memcpy(dst, &v, f.size);
   }
-  return *end == '\0' || *end == ' ' || *end == '\t' || *end == '\r' || *end == '\n';
+  return isTokenEnd(*end);
+}
+
+// std::from_chars first: correctly rounded like strtof (so the same bits), but several times
+// faster, and ASCII PCD parsing was a third of describing the Table I set. Anything it does
+// not take whole goes through the C library as before.
+bool storeToken(const char* begin, const char* line_end, const PcdField& f, unsigned char* dst) {
+  if (f.type == 'F') {
+    if (f.size == 4) {
+      float v;
+      const auto r = std::from_chars(begin, line_end, v);
+      if (r.ec == std::errc() && isTokenEnd(*r.ptr)) {
+        std::memcpy(dst, &v, 4);
+        return true;
+      }
+    } else {
+      double v;
+      const auto r = std::from_chars(begin, line_end, v);
+      if (r.ec == std::errc() && isTokenEnd(*r.ptr)) {
+        std::memcpy(dst, &v, 8);
+        return true;
+      }
+    }
+  }
+  return storeTokenSlow(begin, f, dst);
 }
 
 // Converts the data section of any PCD encoding into a packed array-of-structs buffer.
@@ -118,11 +147,12 @@ std::vector<unsigned char> decodeData(const std::string& bytes, const PcdHeader&
       const std::size_t eol = text.find('\n', pos);
       text[eol] = '\0';
       const char* cur = text.c_str() + pos;
+      const char* line_end = text.c_str() + eol;
       unsigned char* dst = aos.data() + row * h.point_step;
       for (const auto& f : h.fields) {
         for (std::uint32_t c = 0; c < f.count; ++c) {
           while (*cur == ' ' || *cur == '\t') ++cur;
-          if (*cur == '\0' || *cur == '\r' || !storeToken(cur, f, dst + f.offset + c * f.size))
+          if (*cur == '\0' || *cur == '\r' || !storeToken(cur, line_end, f, dst + f.offset + c * f.size))
             throw InputError(path, "point " + std::to_string(row) + " has a bad or missing value for field \"" +
                                        f.name + "\"", "the file is corrupt or its header does not match its data");
           while (*cur && *cur != ' ' && *cur != '\t' && *cur != '\r') ++cur;

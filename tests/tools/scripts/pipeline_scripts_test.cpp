@@ -1,5 +1,6 @@
 // scripts/table1.sh runs unchanged on a Washington-layout folder a user gives it: a small
-// synthetic one, and one that holds the real sample of the release.
+// synthetic one, and one that holds the real sample of the release; scripts/table2.sh on a
+// user's training folder and scenes folder.
 #include <cstdlib>
 #include <filesystem>
 
@@ -62,6 +63,33 @@ TEST(PipelineScripts, Table1RunsOnTheRealWashingtonSample) {
   const std::string csv = test::readText(dir / "out" / "color-cvfh" / "features.csv");
   EXPECT_NE(csv.find(",banana,"), std::string::npos);
   EXPECT_NE(test::readText(dir / "out" / "comparison" / "comparison.md").find("vs. all"), std::string::npos);
+}
+
+int runTable2(const ScratchDir& dir) {
+  return sh("BIN=" + shellQuote(CCVFH_TOOL_DIR) + " TRAIN_ARGS='--folds 2' JOBS=2 " +
+            shellQuote(std::string(CCVFH_SOURCE_DIR) + "/scripts/table2.sh") + " " + shellQuote((dir / "my captures").string()) +
+            " " + shellQuote((dir / "my scenes").string()) + " " + shellQuote((dir / "out").string()) + " >" +
+            shellQuote((dir / "log").string()) + " 2>&1");
+}
+
+TEST(PipelineScripts, Table2RunsOnAUsersCapturesAndScenes) {
+  ScratchDir dir;
+  // Folder names with spaces, and a file in the scenes folder that is not a scene.
+  ASSERT_EQ(test::runTool("ccvfh-synth", "-q objects --set table2 --frames-per-video 2 --instances 1 --output " +
+                                             shellQuote((dir / "my captures").string())).exit_code, 0);
+  ASSERT_EQ(test::runTool("ccvfh-synth", "-q scenes --count 3 --seed 4 --output " + shellQuote((dir / "my scenes").string()))
+                .exit_code, 0);
+  test::writeText(dir / "my scenes" / "notes.txt", "captured on Tuesday\n");
+  ASSERT_EQ(runTable2(dir), 0) << test::readText(dir / "log");
+  const std::string table = test::readText(dir / "out" / "comparison" / "comparison.md");
+  for (const char* row : {"Bottle0 vs. all", "Cup vs. all", "Ball vs. all", "Paper CVFH Recall"})
+    EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
+  const std::string metrics = test::readText(dir / "out" / "color-cvfh" / "eval" / "metrics.json");
+  EXPECT_NE(metrics.find("\"samples\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "out" / "segmentation.json"));
+  // Resumable: a second run redoes nothing.
+  ASSERT_EQ(runTable2(dir), 0) << test::readText(dir / "log");
+  EXPECT_EQ(test::readText(dir / "log").find("run  "), std::string::npos) << test::readText(dir / "log");
 }
 
 }  // namespace
