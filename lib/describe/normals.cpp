@@ -15,22 +15,26 @@ SurfaceNormals estimateNormals(const Surface& s, const std::vector<std::uint8_t>
   out.normal.assign(n, Eigen::Vector3f::Constant(nan));
   out.curvature.assign(n, nan);
   const NeighbourSearch search(s, active, radius, mode);
-  std::vector<std::uint32_t> nb;
   for (std::size_t i = 0; i < n; ++i) {
     if (!active.empty() && !active[i]) continue;
-    nb.clear();
-    search.find(i, nb);
-    if (nb.size() < 3) continue;
     // Moments about the query point in double: no cancellation for clouds far from the origin.
     const Eigen::Vector3d p0 = s.points[i].cast<double>();
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
-    for (const std::uint32_t j : nb) {
-      const Eigen::Vector3d d = s.points[j].cast<double>() - p0;
+    // The six distinct second moments: d_a * d_b == d_b * d_a exactly, so the lower triangle
+    // copied from the upper one is the same matrix, bit for bit, as summing all nine.
+    double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+    std::size_t count = 0;
+    search.visit(i, [&](std::uint32_t, const Eigen::Vector3f& q) {
+      const Eigen::Vector3d d = q.cast<double>() - p0;
       sum += d;
-      sq.noalias() += d * d.transpose();
-    }
-    const double k = static_cast<double>(nb.size());
+      xx += d.x() * d.x(); xy += d.x() * d.y(); xz += d.x() * d.z();
+      yy += d.y() * d.y(); yz += d.y() * d.z(); zz += d.z() * d.z();
+      ++count;
+    });
+    if (count < 3) continue;
+    Eigen::Matrix3d sq;
+    sq << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+    const double k = static_cast<double>(count);
     const Eigen::Vector3d mean = sum / k;
     const Eigen::Matrix3d cov = sq / k - mean * mean.transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;

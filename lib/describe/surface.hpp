@@ -1,6 +1,8 @@
 #pragma once
 // The geometry every shape descriptor starts from: the finite points of an object cloud, their
 // pixel coordinates when the file had them, and neighbourhood queries over them.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -45,12 +47,24 @@ class NeighbourSearch {
 
   // Appends to `out` the active points within `radius` of point i (i itself included when
   // active). Order is deterministic.
-  void find(std::size_t i, std::vector<std::uint32_t>& out) const;
+  void find(std::size_t i, std::vector<std::uint32_t>& out) const {
+    visit(i, [&](std::uint32_t j, const Eigen::Vector3f&) { out.push_back(j); });
+  }
+  // Calls visit(j, point_j) for the same points in the same order as find(), without building
+  // the list: estimateNormals only needs the moments, and filling then re-reading a list per
+  // point was a tenth of describing an object.
+  template <typename Visit>
+  void visit(std::size_t i, Visit&& visit) const {
+    if (mode_ == Mode::kPixel) visitPixel(i, visit);
+    else visitGrid(i, visit);
+  }
   Mode mode() const { return mode_; }
 
  private:
-  void findGrid(std::size_t i, std::vector<std::uint32_t>& out) const;
-  void findPixel(std::size_t i, std::vector<std::uint32_t>& out) const;
+  template <typename Visit>
+  void visitGrid(std::size_t i, Visit& visit) const;
+  template <typename Visit>
+  void visitPixel(std::size_t i, Visit& visit) const;
 
   const Surface& s_;
   float radius_, radius2_;
@@ -74,5 +88,55 @@ class NeighbourSearch {
 
 // The neighbour strategy for a surface: pixel when it has pixel coordinates and `allow_pixels`.
 NeighbourSearch::Mode chooseMode(const Surface& s, bool allow_pixels);
+
+template <typename Visit>
+void NeighbourSearch::visitGrid(std::size_t i, Visit& visit) const {
+  const Eigen::Vector3f& p = s_.points[i];
+  const Eigen::Vector3f q = (p - origin_) / cell_;
+  const int cx = static_cast<int>(std::floor(q.x())), cy = static_cast<int>(std::floor(q.y())),
+            cz = static_cast<int>(std::floor(q.z()));
+  const int z0 = std::max(cz - reach_, 0), z1 = std::min(cz + reach_, nz_ - 1);
+  if (z0 > z1) return;
+  for (int x = std::max(cx - reach_, 0); x <= std::min(cx + reach_, nx_ - 1); ++x)
+    for (int y = std::max(cy - reach_, 0); y <= std::min(cy + reach_, ny_ - 1); ++y) {
+      // The z-neighbours of one (x, y) column are consecutive cells: one contiguous range.
+      const std::size_t base = (static_cast<std::size_t>(x) * ny_ + y) * nz_;
+      for (std::uint32_t k = cell_start_[base + z0]; k < cell_start_[base + z1 + 1]; ++k) {
+        const std::uint32_t j = sorted_[k];
+        if ((s_.points[j] - p).squaredNorm() <= radius2_) visit(j, s_.points[j]);
+      }
+    }
+}
+
+template <typename Visit>
+void NeighbourSearch::visitPixel(std::size_t i, Visit& visit) const {
+  const Eigen::Vector3f& p = s_.points[i];
+  const int u = s_.pixel_x[i] - px0_, v = s_.pixel_y[i] - py0_;
+  if (s_.pixel_x[i] < 0 || s_.pixel_y[i] < 0 || u < 0 || v < 0 || u >= pw_ || v >= ph_) {
+    return;  // a point without a pixel has no neighbourhood here (its normal stays undefined)
+  }
+  const float depth = std::max(p.z(), 1e-3f);
+  const int half = std::clamp(static_cast<int>(std::ceil(radius_ * kWashingtonFocalPixels / depth)), 1, 200);
+  const int stride = std::max(1, (half + kMaxHalfSamples - 1) / kMaxHalfSamples);
+  const int steps = half / stride;
+  auto consider = [&](const PixelCell& c) {
+    if (c.index >= 0 && (c.point - p).squaredNorm() <= radius2_) visit(static_cast<std::uint32_t>(c.index), c.point);
+  };
+  // The samples inside the image, rows from top to bottom, left to right.
+  const int dy0 = std::max(-steps, -(v / stride)), dy1 = std::min(steps, (ph_ - 1 - v) / stride);
+  const int dx0 = std::max(-steps, -(u / stride)), dx1 = std::min(steps, (pw_ - 1 - u) / stride);
+  for (int dy = dy0; dy <= dy1; ++dy) {
+    const PixelCell* row = image_.data() + static_cast<std::size_t>(v + dy * stride) * pw_ + u;
+    for (int dx = dx0; dx <= dx1; ++dx) consider(row[dx * stride]);
+  }
+  // The strided samples alone reach only the pixels congruent to (u, v) modulo the stride: a
+  // region grown over them would split into stride^2 interleaved lattices. The 8 adjacent
+  // pixels join the lattices.
+  if (stride > 1)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if ((dx != 0 || dy != 0) && u + dx >= 0 && u + dx < pw_ && v + dy >= 0 && v + dy < ph_)
+          consider(image_[static_cast<std::size_t>(v + dy) * pw_ + (u + dx)]);
+}
 
 }  // namespace ccvfh::describe
