@@ -92,6 +92,8 @@ FeatureTable parseFeatureCsv(const std::string& text, const std::string& name) {
   std::vector<std::string> cells;
   if (!std::getline(in, line)) throw InputError(csv, "is empty", "expected a features.csv written by ccvfh-describe");
   if (!line.empty() && line.back() == '\r') line.pop_back();
+  // A spreadsheet that saved the file as "UTF-8 CSV" starts it with a byte-order mark.
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
   if (!splitCsvRecord(line, cells) || cells.size() < 3 || cells[0] != "id" || cells[1] != "label")
     throw InputError(csv, "line 1: header must start with \"id,label,\" followed by one column per bin",
                      "expected a features.csv written by ccvfh-describe");

@@ -191,7 +191,8 @@ void checkChecksum(const std::string& text, const fs::path& path) {
 
 SvmClassifier readClassifierFile(const fs::path& path) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw io::InputError(path, "does not exist", "train one with ccvfh-train");
+  if (!fs::exists(path, ec)) throw io::InputError(path, "does not exist", "train one with ccvfh-train");
+  if (!fs::is_regular_file(path, ec)) throw io::InputError(path, "is not a file", "give the model file, not a folder");
   const std::string text = readModelText(path);
   checkChecksum(text, path);
   cv::FileStorage f;

@@ -52,6 +52,18 @@ TEST(FeatureTable, RejectsBadFilesWithLineNumbers) {
   }
 }
 
+// Found by hand: a features file saved again by a spreadsheet ("UTF-8 CSV": byte-order mark,
+// CRLF line ends) reads as the original.
+TEST(FeatureTable, ReadsASpreadsheetsByteOrderMarkAndCrlf) {
+  ScratchDir dir;
+  writeText(dir / "f.csv", "\xEF\xBB\xBFid,label,cvfh_000,cvfh_001\r\na.pcd,apple,0.5,2\r\n");
+  const FeatureTable t = readFeatureTable(dir / "f.csv");
+  ASSERT_EQ(t.rows(), 1u);
+  EXPECT_EQ(t.descriptor, "cvfh");
+  EXPECT_EQ(t.labels[0], "apple");
+  EXPECT_EQ(t.values[1], 2.0f);
+}
+
 TEST(FeatureTable, RejectsSidecarOfAnotherDescriptor) {
   ScratchDir dir;
   writeText(dir / "f.csv", "id,label,cvfh_000\na,b,1\n");

@@ -159,6 +159,12 @@ TEST(SvmClassifier, DamagedModelFileIsAnInputError) {
   test::writeText(dir / "n.yml", "not yaml: [");
   EXPECT_THROW(loadClassifier(dir / "n.yml"), io::InputError);
   EXPECT_THROW(loadClassifier(dir / "absent.yml"), io::InputError);
+  try {  // found by hand: a folder given as the model said "does not exist"
+    loadClassifier(dir.path());
+    ADD_FAILURE() << "a folder loaded as a model";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a file"), std::string::npos) << e.what();
+  }
 }
 
 // A model file carries "content_checksum: fnv1a64:<16 hex>", the FNV-1a of the whole text with
