@@ -12,7 +12,7 @@ echo "reproduce: building the tools" >&2
 scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)" --target ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-grasp ccvfh-synth ccvfh-dataset \
-  2>&1 | grep -E '^\[ *[0-9]+%\] (Built target|Linking)|error' >&2 || true
+  2>&1 | grep --line-buffered -E '^\[ *[0-9]+%\] (Built target|Linking)|error' >&2 || true
 for t in ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-grasp ccvfh-synth ccvfh-dataset; do
   [[ -x build/bin/$t ]] || { echo "reproduce: build/bin/$t was not built" >&2; exit 1; }
 done
