@@ -127,8 +127,8 @@ void writeClassifyOutputs(const fs::path& dir, const ClassifyReport& r,
   // metrics.json last, because the pipeline scripts take it as the sign that the step is done.
   io::writeFilesAtomic({{dir / "predictions.csv", predictionsCsv(r)},
                         {dir / "table.md", "# Classification results\n\n" + paperStyleTable(*metrics, r.descriptor)},
-                        {dir / "confusion.png", std::string(png.begin(), png.end())},
-                        {dir / "metrics.json", metricsJson(r, *metrics).dump(2) + "\n"}});
+                        {dir / "confusion.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size())},
+                        {dir / "metrics.json", io::jsonText(metricsJson(r, *metrics))}});
 }
 
 }  // namespace ccvfh::evaluate

@@ -75,7 +75,7 @@ void writeFileAtomic(const fs::path& path, std::string_view content) {
   renameInto(writeTemporary(path, content), path);
 }
 
-void writeFilesAtomic(const std::vector<std::pair<fs::path, std::string>>& files) {
+void writeFilesAtomic(const std::vector<std::pair<fs::path, std::string_view>>& files) {
   std::vector<fs::path> tmps;
   try {
     for (const auto& [path, content] : files) tmps.push_back(writeTemporary(path, content));

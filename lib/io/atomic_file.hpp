@@ -5,7 +5,6 @@
 // not fsync'ed: the guarantee is against a killed process, not against a power cut.
 #include <filesystem>
 #include <functional>
-#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -17,8 +16,8 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view content
 
 // Writes files that belong together (a CSV and its sidecar): every temporary file is complete
 // before the first rename, so a full disk leaves the previous pair, or none, never a mix. The
-// renames happen in the given order.
-void writeFilesAtomic(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
+// renames happen in the given order. The contents are views: the caller keeps them alive.
+void writeFilesAtomic(const std::vector<std::pair<std::filesystem::path, std::string_view>>& files);
 
 // Calls `write(tmp)` with a temporary path next to `path`, then renames it to `path`.
 // For writers that only take a file name (PCL, OpenCV). If `write` throws or the result is

@@ -53,7 +53,7 @@ std::string featureTableCsv(const FeatureTable& t) {
 }
 
 void writeFeatureTable(const fs::path& csv, const FeatureTable& t, const nlohmann::json& extra_sidecar) {
-  std::string out = featureTableCsv(t);
+  const std::string out = featureTableCsv(t);
   nlohmann::json side = extra_sidecar;
   side["descriptor"] = t.descriptor;
   side["dimension"] = t.dimension;
@@ -61,7 +61,7 @@ void writeFeatureTable(const fs::path& csv, const FeatureTable& t, const nlohman
   side["rows"] = t.rows();
   // Both complete before either is renamed (a full disk leaves no sidecar of a CSV that is not
   // there); sidecar renamed first: a reader that finds the CSV can rely on its sidecar.
-  writeFilesAtomic({{fs::path(csv.string() + ".json"), side.dump(2) + "\n"}, {csv, std::move(out)}});
+  writeFilesAtomic({{fs::path(csv.string() + ".json"), jsonText(side)}, {csv, out}});
 }
 
 FeatureTable readFeatureTable(const fs::path& csv) {

@@ -20,8 +20,8 @@ nlohmann::json readJsonFile(const std::filesystem::path& path) {
   return j;
 }
 
-void writeJsonFile(const std::filesystem::path& path, const nlohmann::json& j) {
-  writeFileAtomic(path, j.dump(2) + "\n");
-}
+std::string jsonText(const nlohmann::json& j) { return j.dump(2) + "\n"; }
+
+void writeJsonFile(const std::filesystem::path& path, const nlohmann::json& j) { writeFileAtomic(path, jsonText(j)); }
 
 }  // namespace ccvfh::io

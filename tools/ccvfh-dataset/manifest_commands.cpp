@@ -5,7 +5,6 @@
 #include <spdlog/spdlog.h>
 
 #include "dataset_commands.hpp"
-#include "io/atomic_file.hpp"
 #include "io/dataset_manifest.hpp"
 #include "io/input_error.hpp"
 #include "output_file.hpp"

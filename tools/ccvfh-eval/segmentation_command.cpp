@@ -1,5 +1,4 @@
 // ccvfh-eval segmentation: scores labels.pcd files against ground-truth label PCDs.
-#include <iostream>
 #include <vector>
 
 #include <spdlog/spdlog.h>
@@ -44,7 +43,7 @@ EvalCommand addSegmentationCommand(CLI::App& parent) {
       scenes.push_back(std::move(s));
     }
     const nlohmann::json j = evaluate::segmentationMetricsJson(scenes);
-    writeOutput(args->output, j.dump(2) + "\n");
+    writeOutput(args->output, io::jsonText(j));
     const auto& o = j["overall"];
     spdlog::info("{} scene(s): {} objects, {} segments, F1 {}", scenes.size(), o["objects"].get<std::size_t>(),
                  o["segments"].get<std::size_t>(), o["f1"].dump());

@@ -10,11 +10,6 @@
 #include "tool_runner.hpp"
 
 namespace ccvfh::tools {
-namespace {
-
-void writeJsonOutput(const std::string& output, const nlohmann::json& j) { writeOutput(output, j.dump(2) + "\n"); }
-
-}  // namespace
 
 int runPlan(const GraspCli& cli) {
   if (cli.segments.empty() || cli.predictions.empty() || cli.robot.empty() || cli.output.empty())
@@ -26,7 +21,7 @@ int runPlan(const GraspCli& cli) {
   const auto predictions = grasp::readPredictions(cli.predictions);
   const nlohmann::json inputs = {{"segments", cli.segments}, {"predictions", cli.predictions}, {"robot", cli.robot}};
   const nlohmann::json plan = grasp::planGrasps(scenes, predictions, robot, cli.plan, inputs);
-  writeJsonOutput(cli.output, plan);
+  writeOutput(cli.output, io::jsonText(plan));
   for (const auto& w : plan["warnings"]) spdlog::warn("{}", w.get<std::string>());
   for (const auto& o : plan["objects"])
     if (o["status"] != "planned")
@@ -56,7 +51,7 @@ int runCheck(const GraspCli& cli) {
 }
 
 int runPrintRobot(const GraspCli& cli) {
-  writeJsonOutput(cli.output.empty() ? "-" : cli.output, grasp::robotToJson(grasp::defaultRobot(cli.print_robot)));
+  writeOutput(cli.output.empty() ? "-" : cli.output, io::jsonText(grasp::robotToJson(grasp::defaultRobot(cli.print_robot))));
   return 0;
 }
 
