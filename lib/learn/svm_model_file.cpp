@@ -1,9 +1,7 @@
 // model.yml: OpenCV's own SVM node ("opencv_ml_svm", as SVM::save writes it) next to a "ccvfh"
 // node with everything needed to refuse wrong features and to reproduce the training, and a
 // checksum of the whole text as the ccvfh node's last key.
-#include <algorithm>
-#include <cstdlib>
-#include <cstring>
+#include <cctype>
 #include <fstream>
 #include <iterator>
 #include <opencv2/core.hpp>
@@ -181,11 +179,12 @@ void checkChecksum(const std::string& text, const fs::path& path) {
   if (value == std::string::npos || value - key > kChecksumKey.size() + 8 ||
       value + kChecksumPrefix.size() + kChecksumPlaceholder.size() > text.size())
     throw io::InputError(path, "has no ccvfh/" + kChecksumKey + " (not written by this ccvfh-train, or damaged)", redo);
-  const std::size_t digits = value + kChecksumPrefix.size();
-  const std::string stored = text.substr(digits, kChecksumPlaceholder.size());
-  std::string zeroed = text;
-  zeroed.replace(digits, kChecksumPlaceholder.size(), kChecksumPlaceholder);
-  if (stored != io::hex64(io::fnv1a64(zeroed.data(), zeroed.size())))
+  // The hash of the text with the stored digits read as the placeholder, in three pieces.
+  const std::size_t digits = value + kChecksumPrefix.size(), after = digits + kChecksumPlaceholder.size();
+  std::uint64_t h = io::fnv1a64(text.data(), digits);
+  h = io::fnv1a64(kChecksumPlaceholder.data(), kChecksumPlaceholder.size(), h);
+  h = io::fnv1a64(text.data() + after, text.size() - after, h);
+  if (text.compare(digits, kChecksumPlaceholder.size(), io::hex64(h)) != 0)
     throw io::InputError(path, "does not match its checksum (ccvfh/" + kChecksumKey + ")", redo);
 }
 
@@ -203,49 +202,44 @@ SvmClassifier readClassifierFile(const fs::path& path) {
   } catch (const std::exception&) {
     throw io::InputError(path, "is not a readable OpenCV YAML/JSON file", "train one with ccvfh-train");
   }
-  if (!f.isOpened()) throw io::InputError(path, "cannot be opened", "check the path");
+  if (!f.isOpened()) throw io::InputError(path, "is not a readable OpenCV YAML/JSON file", "train one with ccvfh-train");
   const cv::FileNode c = f["ccvfh"];
   if (c.empty() || c.isNone()) throw io::InputError(path, "has no ccvfh node", "it is not a model written by ccvfh-train");
   if (need<std::string>(c, "format", path) != kFormat)
     throw io::InputError(path, "is not a " + std::string(kFormat) + " model", "re-train it with this ccvfh-train");
   SvmClassifier m;
-  try {
-    m.descriptor = need<std::string>(c, "descriptor", path);
-    m.dimension = static_cast<std::size_t>(need<int>(c, "dimension", path));
-    const std::string params = need<std::string>(c, "parameters", path);
-    if (params.rfind(kJsonPrefix, 0) != 0) throw io::InputError(path, "ccvfh/parameters is not JSON", "re-train the model");
-    m.parameters = nlohmann::json::parse(params.substr(kJsonPrefix.size()));
-    for (const auto& n : c["classes"]) m.classes.push_back(static_cast<std::string>(n));
-    for (const auto& n : c["class_counts"]) m.class_counts.push_back(static_cast<std::size_t>(static_cast<int>(n)));
-    m.scaling.mean = readDoubles(c["scaling"]["mean"]);
-    m.scaling.scale = readDoubles(c["scaling"]["scale"]);
-    m.kernel = parseKernel(need<std::string>(c, "kernel", path));
-    m.c = need<double>(c, "C", path);
-    m.gamma = need<double>(c, "gamma", path);
-    m.class_weights_mode = static_cast<std::string>(c["class_weights"]["mode"]);
-    m.class_weights = readDoubles(c["class_weights"]["weights"]);
-    const cv::FileNode v = c["cross_validation"];
-    m.cross_validation.folds = need<int>(v, "folds", path);
-    m.cross_validation.seed = std::stoull(need<std::string>(v, "seed", path));
-    m.cross_validation.score = need<std::string>(v, "score", path);
-    m.cross_validation.chosen = static_cast<std::size_t>(need<int>(v, "chosen", path));
-    for (const auto& g : v["grid"]) {
-      GridPoint p;
-      p.c = static_cast<double>(g["C"]);
-      p.gamma = static_cast<double>(g["gamma"]);
-      p.gamma_factor = static_cast<double>(g["gamma_factor"]);
-      p.fold_scores = readDoubles(g["fold_scores"]);
-      p.mean_score = static_cast<double>(g["mean_score"]);
-      m.cross_validation.grid.push_back(p);
-    }
-    checkSvmNode(f["opencv_ml_svm"], path);
-    checkMatrices(f["opencv_ml_svm"], path);
-    m.svm = cv::Algorithm::read<cv::ml::SVM>(f["opencv_ml_svm"]);
-  } catch (const io::InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw io::InputError(path, std::string("is damaged (") + e.what() + ")", "re-train the model with ccvfh-train");
+  // Whatever OpenCV or the JSON parser throws below is a damaged file: loadClassifier says so.
+  m.descriptor = need<std::string>(c, "descriptor", path);
+  m.dimension = static_cast<std::size_t>(need<int>(c, "dimension", path));
+  const std::string params = need<std::string>(c, "parameters", path);
+  if (params.rfind(kJsonPrefix, 0) != 0) throw io::InputError(path, "ccvfh/parameters is not JSON", "re-train the model");
+  m.parameters = nlohmann::json::parse(params.substr(kJsonPrefix.size()));
+  for (const auto& n : c["classes"]) m.classes.push_back(static_cast<std::string>(n));
+  for (const auto& n : c["class_counts"]) m.class_counts.push_back(static_cast<std::size_t>(static_cast<int>(n)));
+  m.scaling.mean = readDoubles(c["scaling"]["mean"]);
+  m.scaling.scale = readDoubles(c["scaling"]["scale"]);
+  m.kernel = parseKernel(need<std::string>(c, "kernel", path));
+  m.c = need<double>(c, "C", path);
+  m.gamma = need<double>(c, "gamma", path);
+  m.class_weights_mode = static_cast<std::string>(c["class_weights"]["mode"]);
+  m.class_weights = readDoubles(c["class_weights"]["weights"]);
+  const cv::FileNode v = c["cross_validation"];
+  m.cross_validation.folds = need<int>(v, "folds", path);
+  m.cross_validation.seed = std::stoull(need<std::string>(v, "seed", path));
+  m.cross_validation.score = need<std::string>(v, "score", path);
+  m.cross_validation.chosen = static_cast<std::size_t>(need<int>(v, "chosen", path));
+  for (const auto& g : v["grid"]) {
+    GridPoint p;
+    p.c = static_cast<double>(g["C"]);
+    p.gamma = static_cast<double>(g["gamma"]);
+    p.gamma_factor = static_cast<double>(g["gamma_factor"]);
+    p.fold_scores = readDoubles(g["fold_scores"]);
+    p.mean_score = static_cast<double>(g["mean_score"]);
+    m.cross_validation.grid.push_back(p);
   }
+  checkSvmNode(f["opencv_ml_svm"], path);
+  checkMatrices(f["opencv_ml_svm"], path);
+  m.svm = cv::Algorithm::read<cv::ml::SVM>(f["opencv_ml_svm"]);
   if (!m.svm || !m.svm->isTrained() || m.svm->getVarCount() != static_cast<int>(m.dimension) ||
       m.classes.size() < 2 || m.scaling.mean.size() != m.dimension || m.scaling.scale.size() != m.dimension ||
       m.class_counts.size() != m.classes.size())
