@@ -51,8 +51,8 @@ class NeighbourSearch {
     visit(i, [&](std::uint32_t j, const Eigen::Vector3f&) { out.push_back(j); });
   }
   // Calls visit(j, point_j) for the same points in the same order as find(), without building
-  // the list: estimateNormals only needs the moments, and filling then re-reading a list per
-  // point was a tenth of describing an object.
+  // the list: estimateNormals only needs the moments (building and re-reading a list per point
+  // cost about 8 % of describing the cereal boxes, by perf sample counts).
   template <typename Visit>
   void visit(std::size_t i, Visit&& visit) const {
     if (mode_ == Mode::kPixel) visitPixel(i, visit);
@@ -77,8 +77,9 @@ class NeighbourSearch {
   std::vector<std::uint32_t> sorted_;       // active point indices grouped by cell
   // pixel
   int px0_ = 0, py0_ = 0, pw_ = 0, ph_ = 0;
-  // The point itself is stored per pixel, not only its index: the window is read row by row,
-  // and fetching each candidate from s_.points was most of the time spent in normals.
+  // The point itself is stored per pixel, not only its index, so the window is read row by row
+  // (fetching each candidate from s_.points instead cost about a quarter of describing the
+  // fruit clouds, by perf sample counts).
   struct PixelCell {
     Eigen::Vector3f point;
     std::int32_t index = -1;  // -1: empty pixel

@@ -39,7 +39,6 @@ std::string readWholeFile(const fs::path& path) {
   return bytes;
 }
 
-// Stores one ASCII token into the binary layout of field `f` at `dst`.
 bool isTokenEnd(char c) { return c == '\0' || c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
 // The C library's conversions: accept what from_chars does not ("+1", hex floats) and report
@@ -77,27 +76,24 @@ bool storeTokenSlow(const char* begin, const PcdField& f, unsigned char* dst) {
   return isTokenEnd(*end);
 }
 
-// std::from_chars first: correctly rounded like strtof (so the same bits), but several times
-// faster, and ASCII PCD parsing was a third of describing the Table I set. Anything it does
-// not take whole goes through the C library as before.
+// std::from_chars for a whole float token: correctly rounded like strtof/strtod, so the same bits.
+template <typename T>
+bool storeFloatFast(const char* begin, const char* line_end, unsigned char* dst) {
+  T v;
+  const auto r = std::from_chars(begin, line_end, v);
+  if (r.ec != std::errc() || !isTokenEnd(*r.ptr)) return false;
+  std::memcpy(dst, &v, sizeof v);
+  return true;
+}
+
+// Stores one ASCII token into the binary layout of field `f` at `dst`. Floats try from_chars
+// first, which skips strtof's locale handling: reading alone (`--descriptor color-hist`) was
+// 15.8 s of the 83 s CPU of describing the Table I set. Anything from_chars does not take whole
+// goes through the C library as before.
 bool storeToken(const char* begin, const char* line_end, const PcdField& f, unsigned char* dst) {
-  if (f.type == 'F') {
-    if (f.size == 4) {
-      float v;
-      const auto r = std::from_chars(begin, line_end, v);
-      if (r.ec == std::errc() && isTokenEnd(*r.ptr)) {
-        std::memcpy(dst, &v, 4);
-        return true;
-      }
-    } else {
-      double v;
-      const auto r = std::from_chars(begin, line_end, v);
-      if (r.ec == std::errc() && isTokenEnd(*r.ptr)) {
-        std::memcpy(dst, &v, 8);
-        return true;
-      }
-    }
-  }
+  if (f.type == 'F' && (f.size == 4 ? storeFloatFast<float>(begin, line_end, dst)
+                                    : storeFloatFast<double>(begin, line_end, dst)))
+    return true;
   return storeTokenSlow(begin, f, dst);
 }
 
