@@ -3,6 +3,7 @@
 // user's training folder and scenes folder.
 #include <cstdlib>
 #include <filesystem>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -27,11 +28,17 @@ void writeManifest(const fs::path& p, const std::string& categories, int per_cat
                          std::to_string(per_category - train) + R"(, "seed": 5}})");
 }
 
+// Runs scripts/SCRIPT with ARGS as a user would (the built tools, 2-fold cross-validation for
+// tiny sets), its output in dir/log.
+int runScript(const ScratchDir& dir, const std::string& script, const std::vector<fs::path>& args) {
+  std::string cmd = "BIN=" + shellQuote(CCVFH_TOOL_DIR) + " TRAIN_ARGS='--folds 2' JOBS=2 " +
+                    shellQuote(std::string(CCVFH_SOURCE_DIR) + "/scripts/" + script);
+  for (const fs::path& a : args) cmd += " " + shellQuote(a.string());
+  return sh(cmd + " >" + shellQuote((dir / "log").string()) + " 2>&1");
+}
+
 int runTable1(const ScratchDir& dir, const fs::path& data, const fs::path& manifest) {
-  return sh("BIN=" + shellQuote(CCVFH_TOOL_DIR) + " TRAIN_ARGS='--folds 2' JOBS=2 " +
-            shellQuote(std::string(CCVFH_SOURCE_DIR) + "/scripts/table1.sh") + " " + shellQuote(data.string()) + " " +
-            shellQuote((dir / "out").string()) + " " + shellQuote(manifest.string()) + " >" +
-            shellQuote((dir / "log").string()) + " 2>&1");
+  return runScript(dir, "table1.sh", {data, dir / "out", manifest});
 }
 
 TEST(PipelineScripts, Table1RunsOnAUsersWashingtonFolder) {
@@ -65,12 +72,7 @@ TEST(PipelineScripts, Table1RunsOnTheRealWashingtonSample) {
   EXPECT_NE(test::readText(dir / "out" / "comparison" / "comparison.md").find("vs. all"), std::string::npos);
 }
 
-int runTable2(const ScratchDir& dir) {
-  return sh("BIN=" + shellQuote(CCVFH_TOOL_DIR) + " TRAIN_ARGS='--folds 2' JOBS=2 " +
-            shellQuote(std::string(CCVFH_SOURCE_DIR) + "/scripts/table2.sh") + " " + shellQuote((dir / "my captures").string()) +
-            " " + shellQuote((dir / "my scenes").string()) + " " + shellQuote((dir / "out").string()) + " >" +
-            shellQuote((dir / "log").string()) + " 2>&1");
-}
+int runTable2(const ScratchDir& dir) { return runScript(dir, "table2.sh", {dir / "my captures", dir / "my scenes", dir / "out"}); }
 
 TEST(PipelineScripts, Table2RunsOnAUsersCapturesAndScenes) {
   ScratchDir dir;
