@@ -2,8 +2,10 @@
 // search + pcl::CVFHEstimation) against ours (lib/describe: grid or Washington pixel-grid
 // normals + our CVFH), in one process on the same clouds, same parameters. Prints both times
 // (best of --repeat runs) and their ratio per cloud, then the totals.
-// Clouds: the real samples in ../shared/data/real (when present), Washington-camera renderings
-// of spheres and boxes with imX/imY (3,000 to 15,000 points), and any PCD files given.
+// Clouds: the real samples in ../shared/data/real (when present), among them the objects
+// lib/segment cuts out of two organised mOSD Kinect frames (organised crops, as ccvfh-segment
+// writes them), Washington-camera renderings of spheres and boxes with imX/imY (3,000 to 15,000
+// points), and any PCD files given.
 // Usage: describe_bench [--repeat N] [--max-files N] [FILE.pcd | FOLDER ...]
 #include <algorithm>
 #include <chrono>
@@ -21,6 +23,8 @@
 #include "describe/cvfh.hpp"
 #include "describe/descriptor.hpp"
 #include "io/cloud_io.hpp"
+#include "segment/segmentation.hpp"
+#include "segment/segments_file.hpp"
 
 namespace {
 using namespace ccvfh;
@@ -128,6 +132,17 @@ int main(int argc, char** argv) {
   const fs::path real = fs::path(CCVFH_REAL_DIR);
   for (const char* rel : {"wrgbd-sample/banana_1_1_1.pcd", "pcl/milk_color.pcd"})
     if (fs::exists(real / rel)) clouds.emplace_back(rel, io::loadCloud(real / rel));
+  for (const char* rel : {"mosd-learn/learn0.pcd", "mosd-learn/learn36.pcd"}) {
+    if (!fs::exists(real / rel)) continue;
+    const io::LoadedCloud scene = io::loadCloud(real / rel);
+    const segment::Segmentation seg = segment::segmentScene(*scene.cloud, segment::SegmentOptions{});
+    for (std::size_t k = 0; k < seg.objects.size() && k < 3; ++k) {
+      io::LoadedCloud obj;
+      obj.cloud.reset(new io::Cloud(segment::objectCloud(*scene.cloud, seg.objects[k])));
+      obj.has_color = true;
+      clouds.emplace_back(std::string(rel) + " #" + std::to_string(k + 1), std::move(obj));
+    }
+  }
   clouds.emplace_back("sphere r=4cm at 0.8m", render(0, 0.04f, 0.8f));
   clouds.emplace_back("sphere r=6cm at 0.7m", render(0, 0.06f, 0.7f));
   clouds.emplace_back("wedge 6cm at 0.75m", render(1, 0.06f, 0.75f));

@@ -139,8 +139,10 @@ nlohmann::json descriptorParameters(const DescribeOptions& opt) {
     if (opt.descriptor != "esf" && opt.descriptor != "gasd-color") {
       p["normal_radius_m"] = shortest(opt.normal_radius);
       const bool ours = !endsWith(opt.descriptor, "-pcl");
-      p["normals"] = ours ? (opt.pixel_normals ? "pca, pixel-grid neighbours when imX/imY present, else exact radius"
-                                               : "pca, exact radius")
+      p["normals"] = ours ? (opt.pixel_normals
+                                 ? "pca, pixel-grid neighbours when the cloud has pixels (imX/imY or organised), "
+                                   "else exact radius"
+                                 : "pca, exact radius")
                           : "pcl::NormalEstimation radius";
       p["angle_binning"] = ours && opt.descriptor != "our-cvfh" ? "full-range" : "pcl-1.13";
     }

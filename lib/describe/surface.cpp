@@ -12,17 +12,50 @@ Surface finiteSurface(const io::LoadedCloud& cloud, bool use_pixels) {
   Surface s;
   const auto& pts = cloud.cloud->points;
   s.points.reserve(pts.size());
-  const bool pixels = use_pixels && cloud.has_pixels && cloud.pixel_x.size() == pts.size();
+  const bool washington = use_pixels && cloud.has_pixels && cloud.pixel_x.size() == pts.size();
+  // An organised cloud (a Kinect frame, or an object ccvfh-segment cut out of one) is its own
+  // pixel grid: point i sits at (i % width, i / width).
+  const std::uint32_t width = cloud.cloud->width;
+  const bool organised = use_pixels && !washington && cloud.cloud->height > 1 && width > 0 &&
+                         static_cast<std::size_t>(width) * cloud.cloud->height == pts.size();
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const auto& p = pts[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
     s.points.emplace_back(p.x, p.y, p.z);
-    if (pixels) {
+    if (washington) {
       s.pixel_x.push_back(cloud.pixel_x[i]);
       s.pixel_y.push_back(cloud.pixel_y[i]);
+    } else if (organised) {
+      s.pixel_x.push_back(static_cast<std::int32_t>(i % width));
+      s.pixel_y.push_back(static_cast<std::int32_t>(i / width));
     }
   }
+  // A Kinect frame at 640 x 480 has f = 570-580, a half-size one 285; the pixel window must match.
+  if (organised) s.focal_pixels = fitFocalPixels(s, kWashingtonFocalPixels);
   return s;
+}
+
+float fitFocalPixels(const Surface& s, float fallback) {
+  const std::size_t n = s.points.size();
+  if (n < 2 || s.pixel_x.size() != n) return fallback;
+  // Centred sums in double, in point order: the same answer for the same cloud on any machine.
+  double mu = 0, mv = 0, ma = 0, mb = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f& p = s.points[i];
+    mu += s.pixel_x[i]; mv += s.pixel_y[i];
+    ma += p.x() / p.z(); mb += p.y() / p.z();
+  }
+  mu /= n; mv /= n; ma /= n; mb /= n;
+  double cross = 0, square = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f& p = s.points[i];
+    const double a = p.x() / p.z() - ma, b = p.y() / p.z() - mb;
+    cross += (s.pixel_x[i] - mu) * a + (s.pixel_y[i] - mv) * b;
+    square += a * a + b * b;
+  }
+  if (!(square > 0)) return fallback;
+  const double f = cross / square;
+  return std::isfinite(f) && f >= 50 && f <= 20000 ? static_cast<float>(f) : fallback;
 }
 
 Surface voxelDownsample(const Surface& s, float leaf) {

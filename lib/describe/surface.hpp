@@ -12,23 +12,32 @@
 
 namespace ccvfh::describe {
 
+// Focal length (pixels) of the Washington RGB-D point-cloud release (../shared/data/real/README.md):
+// turns a metric radius into a pixel window at a given depth.
+constexpr float kWashingtonFocalPixels = 570.3422f;
+
 struct Surface {
   std::vector<Eigen::Vector3f> points;          // finite points only, in file order
   std::vector<std::int32_t> pixel_x, pixel_y;   // same size as points, or empty
+  float focal_pixels = kWashingtonFocalPixels;  // of the camera behind the pixel grid
   bool hasPixels() const { return !pixel_x.empty(); }
 };
 
-// Drops non-finite points (NaN points are legal input and never reach a histogram). Keeps the
-// Washington imX/imY pixel coordinates unless `use_pixels` is false.
+// Drops non-finite points (NaN points are legal input and never reach a histogram). Keeps pixel
+// coordinates unless `use_pixels` is false: the Washington imX/imY, or for an organised cloud
+// (height > 1) each point's column and row, with the focal length fitted to the points
+// (fitFocalPixels).
 Surface finiteSurface(const io::LoadedCloud& cloud, bool use_pixels = true);
+
+// The focal length f of a pinhole camera with u = f x / z + cx and v = f y / z + cy, by least
+// squares over the points of `s` (pixel offsets of a crop do not matter: the fit is centred).
+// Returns `fallback` when the points do not determine it (one column and one row, or a grid that
+// is not a pinhole image: f outside 50..20000 pixels).
+float fitFocalPixels(const Surface& s, float fallback);
 
 // Voxel-grid downsampling (one centroid per occupied cube of `leaf` metres, in voxel-index
 // order); pixel coordinates are dropped. leaf <= 0 returns the input unchanged.
 Surface voxelDownsample(const Surface& s, float leaf);
-
-// Focal length (pixels) of the Washington RGB-D point-cloud release (../shared/data/real/README.md):
-// turns a metric radius into a pixel window at a given depth.
-constexpr float kWashingtonFocalPixels = 570.3422f;
 
 // Radius neighbourhoods over the points of a Surface for which `active` is non-zero (all when
 // `active` is empty). Two strategies:
@@ -117,7 +126,7 @@ void NeighbourSearch::visitPixel(std::size_t i, Visit& visit) const {
     return;  // a point without a pixel has no neighbourhood here (its normal stays undefined)
   }
   const float depth = std::max(p.z(), 1e-3f);
-  const int half = std::clamp(static_cast<int>(std::ceil(radius_ * kWashingtonFocalPixels / depth)), 1, 200);
+  const int half = std::clamp(static_cast<int>(std::ceil(radius_ * s_.focal_pixels / depth)), 1, 200);
   const int stride = std::max(1, (half + kMaxHalfSamples - 1) / kMaxHalfSamples);
   const int steps = half / stride;
   auto consider = [&](const PixelCell& c) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <regex>
 
 #include <opencv2/imgcodecs.hpp>
@@ -35,6 +36,44 @@ std::string objectFile(std::size_t id) {
 
 }  // namespace
 
+PixelBox objectPixelBox(const io::Cloud& scene, const SegmentedObject& object) {
+  if (scene.height <= 1 || object.indices.empty()) return {};
+  const std::uint32_t w = scene.width;
+  std::uint32_t x0 = w, y0 = scene.height, x1 = 0, y1 = 0;
+  for (int i : object.indices) {
+    const auto u = static_cast<std::uint32_t>(i) % w, v = static_cast<std::uint32_t>(i) / w;
+    x0 = std::min(x0, u); x1 = std::max(x1, u);
+    y0 = std::min(y0, v); y1 = std::max(y1, v);
+  }
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+io::Cloud objectCloud(const io::Cloud& scene, const SegmentedObject& object) {
+  io::Cloud obj;
+  const PixelBox box = objectPixelBox(scene, object);
+  if (box.width == 0) {
+    obj.reserve(object.indices.size());
+    for (int i : object.indices) obj.push_back(scene[i]);
+    obj.width = static_cast<std::uint32_t>(obj.size());
+    obj.height = 1;
+    obj.is_dense = true;
+    return obj;
+  }
+  pcl::PointXYZRGB empty;
+  empty.x = empty.y = empty.z = std::numeric_limits<float>::quiet_NaN();
+  empty.r = empty.g = empty.b = 0;
+  obj.points.assign(static_cast<std::size_t>(box.width) * box.height, empty);
+  obj.width = box.width;
+  obj.height = box.height;
+  obj.is_dense = false;
+  for (int i : object.indices) {
+    const std::uint32_t u = static_cast<std::uint32_t>(i) % scene.width - box.x,
+                        v = static_cast<std::uint32_t>(i) / scene.width - box.y;
+    obj.points[static_cast<std::size_t>(v) * box.width + u] = scene[i];
+  }
+  return obj;
+}
+
 nlohmann::json segmentsJson(const SceneInput& input, const SegmentOptions& opt, const Segmentation& seg,
                             const std::string& tool) {
   const io::LoadedCloud& lc = *input.loaded;
@@ -58,9 +97,12 @@ nlohmann::json segmentsJson(const SceneInput& input, const SegmentOptions& opt, 
     const SegmentedObject& o = seg.objects[k];
     nlohmann::json axes = nlohmann::json::array();
     for (int r = 0; r < 3; ++r) axes.push_back(vec(o.principal_axes.row(r).transpose()));
+    const PixelBox box = objectPixelBox(*lc.cloud, o);
     j["objects"].push_back({{"id", k + 1},
                             {"file", objectFile(k + 1)},
                             {"points", o.indices.size()},
+                            {"pixel_box", box.width == 0 ? nlohmann::json(nullptr)
+                                                         : nlohmann::json{box.x, box.y, box.width, box.height}},
                             {"centroid", vec(o.centroid)},
                             {"bbox_min", vec(o.bbox_min)},
                             {"bbox_max", vec(o.bbox_max)},
@@ -75,15 +117,8 @@ void writeSegmentation(const std::filesystem::path& dir, const SceneInput& input
                        const Segmentation& seg, const std::string& tool) {
   io::ensureDirectory(dir);
   const io::Cloud& cloud = *input.loaded->cloud;
-  for (std::size_t k = 0; k < seg.objects.size(); ++k) {
-    io::Cloud obj;
-    obj.reserve(seg.objects[k].indices.size());
-    for (int i : seg.objects[k].indices) obj.push_back(cloud[i]);
-    obj.width = static_cast<std::uint32_t>(obj.size());
-    obj.height = 1;
-    obj.is_dense = true;
-    io::saveCloud(dir / objectFile(k + 1), obj);
-  }
+  for (std::size_t k = 0; k < seg.objects.size(); ++k)
+    io::saveCloud(dir / objectFile(k + 1), objectCloud(cloud, seg.objects[k]));
   // A previous run into the same folder may have found more objects.
   static const std::regex object_name(R"(object_(\d+)\.pcd)");
   std::error_code ec;

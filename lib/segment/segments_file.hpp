@@ -1,6 +1,7 @@
 #pragma once
 // Writing a segmentation to disk: object_NNN.pcd, labels.pcd and segments.json (the layout is
 // fixed by ../shared/design/pipeline.md and documented in docs/segment.md), and the overlay PNG.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -16,6 +17,17 @@ struct SceneInput {
   std::string path;  // as given on the command line
   const io::LoadedCloud* loaded = nullptr;
 };
+
+// The points of one object as written to object_NNN.pcd. From an organised scene: an organised
+// cloud over the object's pixel bounding box, the object's points at their pixels and NaN
+// elsewhere, so that ccvfh-describe finds neighbours on the pixel grid as it does for Washington
+// clouds (docs/describe.md). From an unorganised scene: the object's points, height 1. Input order
+// is kept either way.
+struct PixelBox {
+  std::uint32_t x = 0, y = 0, width = 0, height = 0;  // in the scene's width x height grid
+};
+PixelBox objectPixelBox(const io::Cloud& scene, const SegmentedObject& object);
+io::Cloud objectCloud(const io::Cloud& scene, const SegmentedObject& object);
 
 // The whole segments.json document. `tool` is "ccvfh-segment <version>".
 nlohmann::json segmentsJson(const SceneInput& input, const SegmentOptions& opt, const Segmentation& seg,

@@ -117,16 +117,9 @@ TEST(Descriptor, PixelGridNormalsAgreeWithExactOnes) {
   const auto cloud = washingtonSphere();
   const Surface s = finiteSurface(cloud);
   ASSERT_TRUE(s.hasPixels());
-  const auto px = estimateNormals(s, {}, 0.02f, NeighbourSearch::Mode::kPixel);
-  const auto ex = estimateNormals(s, {}, 0.02f, NeighbourSearch::Mode::kGrid);
-  std::size_t good = 0, both = 0;
-  for (std::size_t i = 0; i < s.points.size(); ++i) {
-    if (!px.finite(i) || !ex.finite(i)) continue;
-    ++both;
-    if (px.normal[i].dot(ex.normal[i]) > 0.99f) ++good;  // within 8 degrees
-  }
-  EXPECT_GT(both, s.points.size() * 9 / 10);
-  EXPECT_GT(good, both * 95 / 100);
+  const testdata::NormalAgreement a = testdata::pixelVsExactNormals(s, 0.02f);
+  EXPECT_GT(a.both, s.points.size() * 9 / 10);
+  EXPECT_GT(a.good, a.both * 95 / 100);
   DescribeOptions opt;
   const auto v = describeCloud(cloud, opt);
   for (float x : v) ASSERT_TRUE(std::isfinite(x));

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <random>
 
+#include "describe/normals.hpp"
+#include "describe/surface.hpp"
 #include "io/cloud_io.hpp"
 
 namespace ccvfh::describe::testdata {
@@ -46,6 +48,23 @@ inline io::LoadedCloud boxAndCylinder(float step = 0.004f, std::uint64_t seed = 
   out.finite_points = out.cloud->size() - (with_nan ? 50 : 0);
   out.format = "pcd";
   return out;
+}
+
+// How many points have both a pixel-grid and an exact normal, and how many of those agree within
+// 8 degrees: the measure of the pixel-grid approximation (docs/describe.md, Speed).
+struct NormalAgreement {
+  std::size_t both = 0, good = 0;
+};
+inline NormalAgreement pixelVsExactNormals(const Surface& s, float radius) {
+  const auto px = estimateNormals(s, {}, radius, NeighbourSearch::Mode::kPixel);
+  const auto ex = estimateNormals(s, {}, radius, NeighbourSearch::Mode::kGrid);
+  NormalAgreement a;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    if (!px.finite(i) || !ex.finite(i)) continue;
+    ++a.both;
+    if (px.normal[i].dot(ex.normal[i]) > 0.99f) ++a.good;
+  }
+  return a;
 }
 
 }  // namespace ccvfh::describe::testdata

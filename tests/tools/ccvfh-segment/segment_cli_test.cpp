@@ -34,7 +34,12 @@ TEST(SegmentCli, WritesObjectsLabelsJsonAndOverlay) {
     const auto& o = j["objects"][k];
     EXPECT_EQ(o["id"], k + 1);
     const io::LoadedCloud obj = io::loadCloud(dir / "out" / o["file"].get<std::string>());
-    EXPECT_EQ(obj.cloud->size(), o["points"].get<std::size_t>());
+    // An organised scene gives organised objects: the pixel box, NaN where not this object.
+    EXPECT_EQ(obj.finite_points, o["points"].get<std::size_t>());
+    ASSERT_EQ(o["pixel_box"].size(), 4u);
+    EXPECT_EQ(obj.cloud->width, o["pixel_box"][2]);
+    EXPECT_EQ(obj.cloud->height, o["pixel_box"][3]);
+    EXPECT_GT(obj.cloud->height, 1u);
     EXPECT_EQ(o["principal_axes"].size(), 3u);
   }
   const io::LabelImage labels = io::loadLabels(dir / "out/labels.pcd");
@@ -111,7 +116,11 @@ TEST(SegmentCli, UnorganisedSceneWithOverlay) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(test::readText(dir / "out/segments.json"));
   EXPECT_EQ(j["method_used"], "ransac-euclidean");
-  EXPECT_EQ(j["objects"].size(), 3u);
+  ASSERT_EQ(j["objects"].size(), 3u);
+  EXPECT_TRUE(j["objects"][0]["pixel_box"].is_null());
+  const io::LoadedCloud obj = io::loadCloud(dir / "out/object_001.pcd");
+  EXPECT_EQ(obj.cloud->height, 1u);
+  EXPECT_EQ(obj.cloud->size(), j["objects"][0]["points"].get<std::size_t>());
   EXPECT_TRUE(std::filesystem::exists(dir / "o.png"));
 }
 

@@ -1,0 +1,100 @@
+#include "describe/surface.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "test_clouds.hpp"
+
+namespace ccvfh::describe {
+namespace {
+
+// A sphere of radius 5 cm, 0.9 m in front of a pinhole camera of focal length f (pixels) and
+// image width x height, as an organised cloud: NaN where the ray misses. `crop` keeps only the
+// sphere's pixel box, as ccvfh-segment writes an object cut from a frame.
+io::LoadedCloud organisedSphere(float f, int width, int height, bool crop) {
+  const float R = 0.05f, cz = 0.9f, cx = width / 2.0f, cy = height / 2.0f;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const int half = static_cast<int>(std::ceil(f * R / (cz - R))) + 1;
+  const int u0 = crop ? static_cast<int>(cx) - half : 0, v0 = crop ? static_cast<int>(cy) - half : 0;
+  const int w = crop ? 2 * half + 1 : width, h = crop ? 2 * half + 1 : height;
+  io::LoadedCloud c;
+  c.cloud.reset(new io::Cloud);
+  c.has_color = true;
+  c.cloud->width = static_cast<std::uint32_t>(w);
+  c.cloud->height = static_cast<std::uint32_t>(h);
+  c.cloud->is_dense = false;
+  for (int v = v0; v < v0 + h; ++v)
+    for (int u = u0; u < u0 + w; ++u) {
+      const Eigen::Vector3f ray = Eigen::Vector3f((u - cx) / f, (v - cy) / f, 1.0f).normalized();
+      const float b = ray.z() * cz, disc = b * b - (cz * cz - R * R);
+      pcl::PointXYZRGB q;
+      q.r = 200; q.g = 40; q.b = 40;
+      if (disc < 0) {
+        q.x = q.y = q.z = nan;
+      } else {
+        const Eigen::Vector3f p = ray * (b - std::sqrt(disc));
+        q.x = p.x(); q.y = p.y(); q.z = p.z();
+        ++c.finite_points;
+      }
+      c.cloud->push_back(q);
+    }
+  c.cloud->width = static_cast<std::uint32_t>(w);
+  c.cloud->height = static_cast<std::uint32_t>(h);
+  return c;
+}
+
+TEST(Surface, OrganisedCloudIsItsOwnPixelGridWithTheCamerasFocalLength) {
+  for (float f : {285.17f, 570.34f, 1050.0f}) {
+    const io::LoadedCloud c = organisedSphere(f, 640, 480, true);
+    const Surface s = finiteSurface(c);
+    ASSERT_TRUE(s.hasPixels());
+    ASSERT_EQ(s.points.size(), c.finite_points);
+    EXPECT_NEAR(s.focal_pixels, f, f * 1e-3) << "f " << f;
+    // Each finite point keeps its column and row in the crop.
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < c.cloud->size(); ++i) {
+      if (!std::isfinite((*c.cloud)[i].z)) continue;
+      EXPECT_EQ(s.pixel_x[k], static_cast<std::int32_t>(i % c.cloud->width));
+      EXPECT_EQ(s.pixel_y[k], static_cast<std::int32_t>(i / c.cloud->width));
+      ++k;
+    }
+    EXPECT_EQ(chooseMode(s, true), NeighbourSearch::Mode::kPixel);
+    EXPECT_FALSE(finiteSurface(c, false).hasPixels());
+  }
+}
+
+TEST(Surface, UnorganisedCloudHasNoPixelsAndAnUndeterminedFocalFallsBack) {
+  io::LoadedCloud c = organisedSphere(570.34f, 640, 480, true);
+  c.cloud->width = static_cast<std::uint32_t>(c.cloud->size());
+  c.cloud->height = 1;
+  EXPECT_FALSE(finiteSurface(c).hasPixels());
+
+  // Two points on one pixel: nothing to fit.
+  Surface one;
+  one.points = {Eigen::Vector3f(0.0f, 0.0f, 1.0f), Eigen::Vector3f(0.0f, 0.0f, 2.0f)};
+  one.pixel_x = {3, 3};
+  one.pixel_y = {4, 4};
+  EXPECT_EQ(fitFocalPixels(one, 123.0f), 123.0f);
+  // A grid that is no camera image (pixel order against the points'): refused.
+  one.pixel_x = {3, 9};
+  one.points[1] = Eigen::Vector3f(-0.5f, 0.0f, 1.0f);
+  EXPECT_EQ(fitFocalPixels(one, 123.0f), 123.0f);
+}
+
+TEST(Surface, NormalsOnAnOrganisedObjectAgreeWithExactOnes) {
+  // Half-size Kinect frame, as the segment tests render: f = 285, so the pixel window must be
+  // half as wide as at 640 x 480 for the same 2 cm.
+  for (bool crop : {true, false}) {
+    const io::LoadedCloud c = organisedSphere(285.17f, 320, 240, crop);
+    const Surface s = finiteSurface(c);
+    ASSERT_TRUE(s.hasPixels());
+    const testdata::NormalAgreement a = testdata::pixelVsExactNormals(s, 0.02f);
+    EXPECT_GT(a.both, s.points.size() * 9 / 10) << "crop " << crop;
+    EXPECT_GT(a.good, a.both * 95 / 100) << "crop " << crop;
+  }
+}
+
+}  // namespace
+}  // namespace ccvfh::describe
