@@ -22,6 +22,9 @@ if(CCVFH_SANITIZE)
   # aligned_free finds a block; Debian's PCL was built with it on, so Eigen objects allocated inside
   # PCL were freed by reading 8 bytes before them (ASan heap-buffer-overflow). Keep PCL's ABI.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  # GCC 12's -Wmaybe-uninitialized misfires inside libstdc++'s <regex> once ASan instruments it
+  # (the same code is warning-free without the sanitizer); keep the sanitizer log readable.
+  list(APPEND CCVFH_WARNINGS -Wno-maybe-uninitialized)
 endif()
 # Never -ffast-math: the Washington clouds pack colour into subnormal floats (see lib/io).
 
