@@ -59,6 +59,24 @@ struct UnionFind {
   }
 };
 
+// The parts that `uf` joined, each sorted, ordered by first index (the same order whatever the
+// order of the unions).
+std::vector<std::vector<int>> joinParts(const std::vector<std::vector<int>>& parts, UnionFind& uf) {
+  std::vector<std::vector<int>> merged(parts.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    auto& dst = merged[uf.find(static_cast<int>(k))];
+    dst.insert(dst.end(), parts[k].begin(), parts[k].end());
+  }
+  std::vector<std::vector<int>> out;
+  for (auto& m : merged)
+    if (!m.empty()) {
+      std::sort(m.begin(), m.end());
+      out.push_back(std::move(m));
+    }
+  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.front() < y.front(); });
+  return out;
+}
+
 }  // namespace
 
 NormalImage computeNormals(const io::Cloud& cloud, int r, const std::vector<char>& wanted, int margin) {
@@ -259,19 +277,7 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
     const bool same_rim = std::abs(top[pair.first] - top[pair.second]) < 0.01f && count >= 20;
     if (inside >= 0.8 * pts.size() || same_rim) uf.unite(pair.first, pair.second);
   }
-  std::vector<std::vector<int>> merged(parts.size());
-  for (std::size_t k = 0; k < parts.size(); ++k) {
-    auto& dst = merged[uf.find(static_cast<int>(k))];
-    dst.insert(dst.end(), parts[k].begin(), parts[k].end());
-  }
-  std::vector<std::vector<int>> out;
-  for (auto& m : merged)
-    if (!m.empty()) {
-      std::sort(m.begin(), m.end());
-      out.push_back(std::move(m));
-    }
-  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.front() < y.front(); });
-  return out;
+  return joinParts(parts, uf);
 }
 
 std::vector<std::vector<int>> splitStacks(const io::Cloud& cloud, const NormalImage& ni,
@@ -396,19 +402,7 @@ std::vector<std::vector<int>> mergeOccludedParts(const io::Cloud& cloud, const N
   UnionFind uf(parts.size());
   for (const auto& [pair, count] : votes)
     if (count >= kMinVotes) uf.unite(pair.first, pair.second);
-  std::vector<std::vector<int>> merged(parts.size());
-  for (std::size_t k = 0; k < parts.size(); ++k) {
-    auto& dst = merged[uf.find(static_cast<int>(k))];
-    dst.insert(dst.end(), parts[k].begin(), parts[k].end());
-  }
-  std::vector<std::vector<int>> out;
-  for (auto& m : merged)
-    if (!m.empty()) {
-      std::sort(m.begin(), m.end());
-      out.push_back(std::move(m));
-    }
-  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.front() < y.front(); });
-  return out;
+  return joinParts(parts, uf);
 }
 
 }  // namespace ccvfh::segment
