@@ -15,7 +15,8 @@ void addDescriptorOptions(CLI::App& app, DescriptorFlags& f) {
       ->capture_default_str();
   app.add_option("--voxel-size", o.voxel_size, "metres; > 0 voxel-downsamples the shape part first")->capture_default_str();
   app.add_option("--normal-radius", o.normal_radius, "metres, surface normal neighbourhood")->capture_default_str();
-  app.add_flag("--no-pixel-normals", f.no_pixel_normals, "ignore Washington imX/imY (exact radius neighbours)");
+  app.add_flag("--no-pixel-normals", f.no_pixel_normals,
+               "ignore the pixel grid (Washington imX/imY, organised clouds): exact radius neighbours");
   app.add_option("--eps-angle", o.cvfh.eps_angle, "radians, CVFH smooth-region normal deviation")->capture_default_str();
   app.add_option("--curvature-threshold", o.cvfh.curvature_threshold, "CVFH: max curvature of region points")
       ->capture_default_str();
