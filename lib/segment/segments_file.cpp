@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <regex>
+#include <string_view>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -180,16 +181,9 @@ cv::Mat renderOverlay(const io::Cloud& cloud, const Segmentation& seg) {
 }
 
 void writeOverlay(const std::filesystem::path& png, const io::Cloud& cloud, const Segmentation& seg) {
-  const cv::Mat img = renderOverlay(cloud, seg);
-  io::writeAtomicVia(png, [&](const std::filesystem::path& tmp) {
-    // The temporary name has no .png suffix: say the format explicitly.
-    std::vector<uchar> buf;
-    if (!cv::imencode(".png", img, buf)) throw io::InputError(png, "cannot encode the overlay");
-    FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw io::InputError(png, "cannot write the overlay", "check the folder is writable");
-    const bool ok = std::fwrite(buf.data(), 1, buf.size(), f) == buf.size();
-    if (std::fclose(f) != 0 || !ok) throw io::InputError(png, "cannot write the overlay");
-  });
+  std::vector<uchar> buf;
+  if (!cv::imencode(".png", renderOverlay(cloud, seg), buf)) throw io::InputError(png, "cannot encode the overlay");
+  io::writeFileAtomic(png, std::string_view(reinterpret_cast<const char*>(buf.data()), buf.size()));
 }
 
 }  // namespace ccvfh::segment
