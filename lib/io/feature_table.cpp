@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+#include <utility>
 
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
@@ -53,15 +55,30 @@ std::string featureTableCsv(const FeatureTable& t) {
 }
 
 void writeFeatureTable(const fs::path& csv, const FeatureTable& t, const nlohmann::json& extra_sidecar) {
-  const std::string out = featureTableCsv(t);
-  nlohmann::json side = extra_sidecar;
-  side["descriptor"] = t.descriptor;
-  side["dimension"] = t.dimension;
-  side["parameters"] = t.parameters;
-  side["rows"] = t.rows();
-  // Both complete before either is renamed (a full disk leaves no sidecar of a CSV that is not
-  // there); sidecar renamed first: a reader that finds the CSV can rely on its sidecar.
-  writeFilesAtomic({{fs::path(csv.string() + ".json"), jsonText(side)}, {csv, out}});
+  writeFeatureTables({{csv, &t, extra_sidecar}});
+}
+
+void writeFeatureTables(const std::vector<FeatureTableFile>& files) {
+  std::vector<std::string> texts;  // kept alive for the views below
+  texts.reserve(2 * files.size());
+  std::vector<std::pair<fs::path, std::string_view>> out;
+  for (const FeatureTableFile& f : files) {
+    const FeatureTable& t = *f.table;
+    nlohmann::json side = f.extra_sidecar;
+    side["descriptor"] = t.descriptor;
+    side["dimension"] = t.dimension;
+    side["parameters"] = t.parameters;
+    side["rows"] = t.rows();
+    texts.push_back(jsonText(side));
+    texts.push_back(featureTableCsv(t));
+  }
+  // All complete before any is renamed (a full disk leaves no sidecar of a CSV that is not
+  // there); each sidecar renamed before its CSV: a reader that finds the CSV can rely on it.
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    out.emplace_back(fs::path(files[k].csv.string() + ".json"), texts[2 * k]);
+    out.emplace_back(files[k].csv, texts[2 * k + 1]);
+  }
+  writeFilesAtomic(out);
 }
 
 FeatureTable readFeatureTable(const fs::path& csv) {

@@ -34,6 +34,15 @@ std::string featureTableCsv(const FeatureTable& table);
 void writeFeatureTable(const std::filesystem::path& csv, const FeatureTable& table,
                        const nlohmann::json& extra_sidecar = nlohmann::json::object());
 
+// Several tables that belong together (the two parts of a split): every CSV and sidecar is
+// complete before the first rename, so a full disk leaves all of the previous files or none.
+struct FeatureTableFile {
+  std::filesystem::path csv;
+  const FeatureTable* table = nullptr;
+  nlohmann::json extra_sidecar = nlohmann::json::object();
+};
+void writeFeatureTables(const std::vector<FeatureTableFile>& files);
+
 // Reads and validates: header, ragged rows, non-numbers, NaN/inf, and that the sidecar (if
 // present) agrees with the header. Throws InputError with the line number.
 FeatureTable readFeatureTable(const std::filesystem::path& csv);

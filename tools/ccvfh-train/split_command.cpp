@@ -38,8 +38,7 @@ int runSplit(int argc, char** argv) {
       return s;
     };
     const io::FeatureTable a = learn::selectRows(t, in_train, true), b = learn::selectRows(t, in_train, false);
-    io::writeFeatureTable(train, a, side("train"));
-    io::writeFeatureTable(test, b, side("test"));
+    io::writeFeatureTables({{train, &a, side("train")}, {test, &b, side("test")}});
     spdlog::info("{} rows -> {} train ({}), {} test ({})", t.rows(), a.rows(), train, b.rows(), test);
     return 0;
   });

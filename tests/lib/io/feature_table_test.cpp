@@ -29,6 +29,24 @@ TEST(FeatureTable, RoundTripsExactly) {
   EXPECT_EQ(readText(dir / "f.csv").substr(0, 36), "id,label,color_cvfh_000,color_cvfh_0");
 }
 
+TEST(FeatureTable, TablesWrittenTogetherAreAllOrNone) {
+  ScratchDir dir;
+  FeatureTable a, b;
+  a.descriptor = b.descriptor = "cvfh";
+  a.addRow("a.pcd", "apple", {0.5f, 0.5f});
+  b.addRow("b.pcd", "lime", {0.25f, 0.75f});
+  // The second table cannot be written (its folder does not exist): the first must not appear.
+  EXPECT_THROW(writeFeatureTables({{dir / "train.csv", &a, {{"split", "train"}}},
+                                   {dir / "missing" / "test.csv", &b, {{"split", "test"}}}}),
+               InputError);
+  EXPECT_FALSE(std::filesystem::exists(dir / "train.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "train.csv.json"));
+  writeFeatureTables({{dir / "train.csv", &a, {{"split", "train"}}}, {dir / "test.csv", &b, {{"split", "test"}}}});
+  EXPECT_EQ(readFeatureTable(dir / "test.csv").ids, b.ids);
+  EXPECT_EQ(readFeatureTable(dir / "train.csv").values, a.values);
+  EXPECT_NE(readText(dir / "train.csv.json").find("\"split\": \"train\""), std::string::npos);
+}
+
 TEST(FeatureTable, RejectsBadFilesWithLineNumbers) {
   ScratchDir dir;
   const auto p = dir / "f.csv";
