@@ -9,12 +9,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 echo "reproduce: building the tools" >&2
+SECONDS=0  # bash's own clock: the elapsed times below say where a run's minutes go
 scripts/install-deps.sh
+echo "reproduce: packages ready after ${SECONDS} s" >&2
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)" --target ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-grasp ccvfh-synth ccvfh-dataset \
   2>&1 | grep --line-buffered -E '^\[ *[0-9]+%\] (Built target|Linking)|error' >&2 || true
 for t in ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-grasp ccvfh-synth ccvfh-dataset; do
   [[ -x build/bin/$t ]] || { echo "reproduce: build/bin/$t was not built" >&2; exit 1; }
 done
+echo "reproduce: tools built after ${SECONDS} s" >&2
 make -f scripts/reproduce.mk -j"$(nproc)" SCALE="${SCALE:-full}" WRGBD="${WRGBD:-}" RESULTS="${RESULTS:-results}" DATA="${DATA:-data}"
-echo "reproduce: done — see ${RESULTS:-results}/report.md" >&2
+echo "reproduce: done after ${SECONDS} s — see ${RESULTS:-results}/report.md" >&2

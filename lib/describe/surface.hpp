@@ -41,10 +41,12 @@ Surface voxelDownsample(const Surface& s, float leaf);
 
 // Radius neighbourhoods over the points of a Surface for which `active` is non-zero (all when
 // `active` is empty). Two strategies:
-//  - pixel: the Washington pixel grid. The window of +-ceil(radius * f / z) pixels is sampled
-//    with a stride so that at most (2 * kMaxHalfSamples + 1)^2 candidates (plus the 8
-//    adjacent pixels) are tested; the candidates within `radius` in 3D are returned. An approximation made for speed: a
-//    subsampled neighbourhood estimates the same covariance. Used for normals only.
+//  - pixel: the surface's pixel grid (Washington imX/imY, or an organised cloud's columns and
+//    rows), f = Surface::focal_pixels. The window of +-ceil(radius * f / z) pixels is sampled
+//    with a stride so that at most (2 * kMaxHalfSamples + 1)^2 candidates (plus the 8 adjacent
+//    pixels) are tested; the candidates within `radius` in 3D are returned. An approximation
+//    made for speed: a subsampled neighbourhood estimates the same covariance. Used for normals
+//    only.
 //  - grid: a uniform grid of cubes of edge radius / 2 (5 x 5 x 5 cubes cover a query: fewer
 //    candidates than 3 x 3 x 3 cubes of edge radius); exact, all neighbours within radius.
 class NeighbourSearch {

@@ -18,15 +18,18 @@ struct SceneInput {
   const io::LoadedCloud* loaded = nullptr;
 };
 
-// The points of one object as written to object_NNN.pcd. From an organised scene: an organised
-// cloud over the object's pixel bounding box, the object's points at their pixels and NaN
-// elsewhere, so that ccvfh-describe finds neighbours on the pixel grid as it does for Washington
-// clouds (docs/describe.md). From an unorganised scene: the object's points, height 1. Input order
-// is kept either way.
+// The tight box of an object's pixels in an organised scene's width x height grid; all zero
+// (width 0) for an unorganised scene.
 struct PixelBox {
-  std::uint32_t x = 0, y = 0, width = 0, height = 0;  // in the scene's width x height grid
+  std::uint32_t x = 0, y = 0, width = 0, height = 0;
 };
 PixelBox objectPixelBox(const io::Cloud& scene, const SegmentedObject& object);
+
+// The points of one object as written to object_NNN.pcd. From an organised scene: an organised
+// cloud over the object's PixelBox, the object's points at their pixels and NaN elsewhere, so
+// that ccvfh-describe finds neighbours on the pixel grid as it does for Washington clouds
+// (docs/describe.md). From an unorganised scene: the object's points, height 1. Input order is
+// kept either way.
 io::Cloud objectCloud(const io::Cloud& scene, const SegmentedObject& object);
 
 // The whole segments.json document. `tool` is "ccvfh-segment <version>".

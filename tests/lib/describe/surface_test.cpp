@@ -22,8 +22,6 @@ io::LoadedCloud organisedSphere(float f, int width, int height, bool crop) {
   io::LoadedCloud c;
   c.cloud.reset(new io::Cloud);
   c.has_color = true;
-  c.cloud->width = static_cast<std::uint32_t>(w);
-  c.cloud->height = static_cast<std::uint32_t>(h);
   c.cloud->is_dense = false;
   for (int v = v0; v < v0 + h; ++v)
     for (int u = u0; u < u0 + w; ++u) {
@@ -40,6 +38,7 @@ io::LoadedCloud organisedSphere(float f, int width, int height, bool crop) {
       }
       c.cloud->push_back(q);
     }
+  // push_back leaves a cloud of height 1: organise it only now.
   c.cloud->width = static_cast<std::uint32_t>(w);
   c.cloud->height = static_cast<std::uint32_t>(h);
   return c;
