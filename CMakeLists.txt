@@ -50,6 +50,11 @@ find_package(OpenCVModules REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+# Debian's libmatio-dev ships a pkg-config file but no CMake config.
+find_path(MATIO_INCLUDE_DIR matio.h REQUIRED)
+find_library(MATIO_LIBRARY NAMES matio REQUIRED)
 
 # PCL's config exports include dirs and definitions as variables, not as a target. We link the
 # PCL modules we use by name rather than ${PCL_LIBRARIES}, which also drags in VTK, OpenNI and

@@ -9,8 +9,9 @@ packages=(
   cmake g++ make
   libpcl-dev                    # PCL 1.13 (pulls Eigen, FLANN, Boost, VTK headers it includes)
   libeigen3-dev
-  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-ml-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-ml-dev
   libcli11-dev nlohmann-json3-dev libspdlog-dev
+  libpng-dev libjpeg62-turbo-dev libmatio-dev   # RGB-D pairs (PNG/JPEG) and Washington Scenes .mat labels
   libgtest-dev libbenchmark-dev
   liborocos-kdl-dev             # KDL: IK baseline in bench/grasp and FK cross-check in tests/lib/grasp
 )

@@ -60,4 +60,42 @@ $(for d in $(find "$results/grasp" -mindepth 1 -maxdepth 1 -type d | sort); do
 done)
 
 Plans with every IK solution and the chosen joint angles per waypoint: \`$results/grasp/*/plan.json\`.
+
+## Real scenes (Washington RGB-D Scenes v1, table_1)
 EOT
+scenes=$results/scenes
+if [[ -f "$scenes/skipped.txt" ]]; then
+  echo "Skipped: $(cat "$scenes/skipped.txt") (the real frames are not in the repository; see docs/scenes.md)."
+  exit 0
+fi
+cat <<EOT
+Real Kinect frames (\`scripts/scenes-table.sh\`, docs/scenes.md): every frame segmented with the default
+\`organized\` method, segments matched one to one to the labelled boxes (pixel-box IoU >= 0.5), the
+matched objects described, trained on by category and classified. Parameters are chosen on frames 1-62
+only. $(wc -l < "$scenes/frames.txt") frames present.
+
+Labelled boxes found by the segmentation, frames 1-62 (\`$scenes/detection-train.json\`):
+\`\`\`
+$(json_block "$scenes/detection-train.json" overall)
+\`\`\`
+
+### Blocked cross-validation over frames 1-62 (runs of 10 consecutive frames held out in turn)
+$(cat "$scenes/comparison-cv/comparison.md")
+EOT
+if [[ -f "$scenes/comparison/comparison.md" ]]; then
+  cat <<EOT
+
+### Held out: trained on frames 1-62, tested on 63-125
+Labelled boxes of the test frames found (\`$scenes/detection.json\`):
+\`\`\`
+$(json_block "$scenes/detection.json" overall)
+\`\`\`
+
+$(cat "$scenes/comparison/comparison.md")
+EOT
+else
+  echo
+  echo "Frames 63-125 are not present: no held-out figure (they are kept apart for scoring)."
+fi
+echo
+echo "Overlay with the predicted classes: \`$(ls "$scenes"/overlay-frame*.png 2>/dev/null | head -1)\`."

@@ -4,6 +4,10 @@ SCALE ?= full
 DATA ?= data
 RESULTS ?= results
 WRGBD ?=
+# The real Washington RGB-D Scenes frames beside the project (../shared); the table is skipped,
+# and the report says so, when the folder is absent. SCENES_MAT is the video's label file.
+SCENES_FRAMES ?= $(abspath $(CURDIR)/../shared/data/real/wrgbd-scenes/table_1)
+SCENES_MAT ?= $(abspath $(CURDIR)/../shared/data/real/wrgbd-scenes/table_1.mat)
 BIN := $(CURDIR)/build/bin
 export BIN
 
@@ -42,5 +46,14 @@ $(RESULTS)/table2/.complete: $(DATA)/synth-table2/objects/.complete $(DATA)/synt
 $(RESULTS)/grasp/.complete: $(RESULTS)/table2/.complete
 	scripts/grasp-run.sh $(RESULTS)/table2 $(DATA)/synth-table2/scenes $(RESULTS)/grasp 3
 	touch $@
-$(RESULTS)/report.md: $(RESULTS)/table1/.complete $(RESULTS)/table2/.complete $(RESULTS)/grasp/.complete
+# Trained on frames 1-62, tested on 63-125 when they are there (the shared copy holds 1-62 only:
+# then the blocked cross-validation over 1-62 is the figure).
+$(RESULTS)/scenes/.complete:
+	if [ -d "$(SCENES_FRAMES)" ] && [ -f "$(SCENES_MAT)" ]; then \
+	  JOBS=1 TRAIN_FRAMES=1-62 TEST_FRAMES=63-125 scripts/scenes-table.sh "$(SCENES_FRAMES)" "$(SCENES_MAT)" $(RESULTS)/scenes; \
+	else \
+	  mkdir -p $(RESULTS)/scenes && echo "$(SCENES_FRAMES) is absent" > $(RESULTS)/scenes/skipped.txt; \
+	fi
+	touch $@
+$(RESULTS)/report.md: $(RESULTS)/table1/.complete $(RESULTS)/table2/.complete $(RESULTS)/grasp/.complete $(RESULTS)/scenes/.complete
 	scripts/report.sh $(RESULTS) $(T1_DATA) $(T1_MANIFEST) $(DATA)/synth-table2 > $@.tmp && mv $@.tmp $@

@@ -124,7 +124,7 @@ BatchResult describeAll(const std::vector<DescribeItem>& items, const DescribeOp
       const std::size_t i = next.fetch_add(1);
       if (i >= n || stop.load()) return;
       try {
-        const io::LoadedCloud cloud = io::loadCloud(items[i].file);
+        const io::LoadedCloud cloud = io::loadCloud(items[i].file, batch.load);
         values[i] = describeCloud(cloud, opt);
       } catch (const UnusableCloud& e) {
         skip_reason[i] = e.what();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "describe/descriptor.hpp"
+#include "io/cloud_io.hpp"
 #include "io/feature_table.hpp"
 #include "io/progress.hpp"
 
@@ -30,6 +31,7 @@ std::vector<DescribeItem> collectInputs(const std::vector<std::filesystem::path>
 struct BatchOptions {
   std::size_t jobs = 1;  // worker threads; the output does not depend on it
   bool strict = false;   // an unusable cloud is an InputError instead of a skipped row
+  io::LoadOptions load;  // camera for RGB-D image inputs
   void check() const;
 };
 

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "io/atomic_file.hpp"
+#include "io/bgr_raster.hpp"
 #include "io/input_error.hpp"
+#include "io/png_codec.hpp"
 
 namespace ccvfh::describe {
 
@@ -46,10 +47,7 @@ cv::Mat plotDescriptor(const std::vector<float>& values, const std::vector<Descr
 }
 
 void writePlot(const std::filesystem::path& png, const cv::Mat& image) {
-  io::writeAtomicVia(png, [&](const std::filesystem::path& tmp) {
-    // The temporary name keeps the extension, from which OpenCV picks the encoder.
-    if (!cv::imwrite(tmp.string(), image)) throw io::InputError(png, "cannot be written", "check the folder and the .png extension");
-  });
+  io::writePng(png, io::rasterFromBgr(image));
 }
 
 }  // namespace ccvfh::describe

@@ -16,7 +16,7 @@ namespace ccvfh::describe {
 cv::Mat plotDescriptor(const std::vector<float>& values, const std::vector<DescriptorPart>& parts,
                        const std::string& title);
 
-// Writes the PNG atomically (io::writeAtomicVia + cv::imwrite).
+// Writes the PNG atomically (io::writePng).
 void writePlot(const std::filesystem::path& png, const cv::Mat& image);
 
 }  // namespace ccvfh::describe

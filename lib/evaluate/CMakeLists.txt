@@ -1,6 +1,6 @@
 # Two kinds of scoring share this stage: segmentation (segmentation.cmake) and classification
 # with the paper's tables (classification.cmake). Each file appends to CCVFH_EVALUATE_SOURCES.
-set(CCVFH_EVALUATE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/segment_truth.cpp)
+set(CCVFH_EVALUATE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/segment_truth.cpp ${CMAKE_CURRENT_SOURCE_DIR}/box_truth.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/segmentation.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/classification.cmake OPTIONAL)
 if(CCVFH_EVALUATE_SOURCES)

@@ -3,14 +3,15 @@
 #include <charconv>
 #include <fstream>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "io/atomic_file.hpp"
+#include "io/bgr_raster.hpp"
 #include "io/content_hash.hpp"
 #include "io/csv.hpp"
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
+#include "io/png_codec.hpp"
 
 namespace ccvfh::evaluate {
 namespace fs = std::filesystem;
@@ -121,13 +122,12 @@ void writeClassifyOutputs(const fs::path& dir, const ClassifyReport& r,
     return;
   }
   const cv::Mat img = drawConfusionMatrix(*metrics, r.descriptor + ": confusion matrix");
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", img, png)) throw io::InputError(dir / "confusion.png", "cannot be encoded", "report this as a bug");
+  const std::string png = io::encodePng(io::rasterFromBgr(img));
   // One set: a full disk leaves the previous four files or none, never a mix of two runs.
   // metrics.json last, because the pipeline scripts take it as the sign that the step is done.
   io::writeFilesAtomic({{dir / "predictions.csv", predictionsCsv(r)},
                         {dir / "table.md", "# Classification results\n\n" + paperStyleTable(*metrics, r.descriptor)},
-                        {dir / "confusion.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size())},
+                        {dir / "confusion.png", png},
                         {dir / "metrics.json", io::jsonText(metricsJson(r, *metrics))}});
 }
 

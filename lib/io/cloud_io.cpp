@@ -11,33 +11,16 @@
 
 
 #include "io/atomic_file.hpp"
+#include "io/file_bytes.hpp"
 #include "io/input_error.hpp"
 #include "io/lzf_decompress.hpp"
 #include "io/pcd_header.hpp"
+#include "io/rgbd_pair.hpp"
 
 namespace ccvfh::io {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr std::size_t kMaxFileBytes = std::size_t{4} << 30;
-
-std::string readWholeFile(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path, "does not exist", "check the path");
-  if (fs::is_directory(path, ec)) throw InputError(path, "is a folder, not a PCD file", "pass a .pcd file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot be opened", "check its permissions");
-  in.seekg(0, std::ios::end);
-  const std::streamoff n = in.tellg();
-  if (n <= 0) throw InputError(path, "is empty", "expected a PCD file");
-  if (static_cast<std::uint64_t>(n) > kMaxFileBytes) throw InputError(path, "is too large to be a point cloud", "");
-  std::string bytes(static_cast<std::size_t>(n), '\0');
-  in.seekg(0);
-  in.read(bytes.data(), n);
-  if (!in) throw InputError(path, "could not be read completely", "check the disk");
-  return bytes;
-}
 
 bool isTokenEnd(char c) { return c == '\0' || c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
@@ -185,7 +168,10 @@ std::uint32_t readBits32(const unsigned char* p, const PcdField& f) {
 
 }  // namespace
 
-LoadedCloud loadCloud(const fs::path& path) { return parseCloud(readWholeFile(path), path.string()); }
+LoadedCloud loadCloud(const fs::path& path, const LoadOptions& options) {
+  if (isColourImagePath(path)) return loadRgbdPair(path, options.depth, options.camera);
+  return parseCloud(readFileBytes(path, "PCD file"), path.string());
+}
 
 LoadedCloud parseCloud(const std::string& bytes, const std::string& name) {
   const fs::path path(name);
@@ -257,7 +243,7 @@ LoadedCloud parseCloud(const std::string& bytes, const std::string& name) {
 
 LabelImage loadLabels(const fs::path& path) {
   // saveLabels writes a label-only PCD (no x, y, z), which loadCloud rightly refuses as a cloud.
-  const std::string bytes = readWholeFile(path);
+  const std::string bytes = readFileBytes(path, "PCD file");
   const PcdHeader h = parsePcdHeader(bytes, path.string());
   const int il = h.fieldIndex("label");
   if (il >= 0 && (h.fieldIndex("x") < 0 || h.fieldIndex("y") < 0 || h.fieldIndex("z") < 0)) {

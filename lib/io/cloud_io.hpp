@@ -10,6 +10,8 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include "io/camera_intrinsics.hpp"
+
 namespace ccvfh::io {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZRGB>;
@@ -21,15 +23,25 @@ struct LoadedCloud {
   std::vector<std::uint32_t> labels;  // per point, same order as cloud, when has_labels
   bool has_pixels = false;         // Washington imX/imY were present
   std::vector<std::int32_t> pixel_x, pixel_y;  // per point, when has_pixels
-  std::string format;              // "pcd" or "washington-pcd"
-  std::string frame_conversion;    // "none" or "washington (x, y, z) -> optical (x, -z, y)"
+  std::string format;              // "pcd", "washington-pcd" or "rgbd-pair"
+  std::string frame_conversion;    // "none", "washington (x, y, z) -> optical (x, -z, y)" or
+                                   // "depth image -> optical (pinhole)"
+  std::filesystem::path depth_image;  // "rgbd-pair": the depth half
+  CameraIntrinsics camera;            // "rgbd-pair": the camera that turned it into points
   std::size_t finite_points = 0;
 };
 
-// Loads any supported PCD into XYZRGB. Organised clouds keep width x height; invalid points are
+// How to read an input that is not a PCD: the colour half of an RGB-D pair (rgbd_pair.hpp).
+struct LoadOptions {
+  std::filesystem::path depth;  // empty: the Washington rule, <stem>_depth.png beside <stem>.png
+  CameraIntrinsics camera;      // default: Kinect v1 as in the Washington datasets
+};
+
+// Loads any supported PCD into XYZRGB, or, for a .png/.jpg/.jpeg path, the RGB-D pair it is the
+// colour half of (io::loadRgbdPair). Organised clouds keep width x height; invalid points are
 // NaN in x, y and z. Throws InputError (one line: file, what, what to do) for anything it cannot
 // read: missing, empty, truncated, garbage, no x/y/z fields.
-LoadedCloud loadCloud(const std::filesystem::path& path);
+LoadedCloud loadCloud(const std::filesystem::path& path, const LoadOptions& options = {});
 
 // The same from the bytes of a PCD file; `name` is used in error messages (fuzzing, tests).
 LoadedCloud parseCloud(const std::string& bytes, const std::string& name);

@@ -82,8 +82,8 @@ DatasetManifest parseDatasetManifest(const nlohmann::json& j, const fs::path& fi
   m.name = requireString(j, "name", file);
   if (!isName(m.name)) bad(file, "\"name\" must be lower-case letters, digits, _ or -");
   m.kind = requireString(j, "kind", file);
-  if (m.kind != "washington-objects" && m.kind != "tabletop-scenes")
-    bad(file, "\"kind\" must be washington-objects or tabletop-scenes");
+  if (m.kind != "washington-objects" && m.kind != "tabletop-scenes" && m.kind != "washington-scenes")
+    bad(file, "\"kind\" must be washington-objects, washington-scenes or tabletop-scenes");
   m.source = requireString(j, "source", file);
   if (m.source != "real" && m.source != "synthetic") bad(file, "\"source\" must be real or synthetic");
   m.description = requireString(j, "description", file);
@@ -131,6 +131,31 @@ DatasetManifest parseDatasetManifest(const nlohmann::json& j, const fs::path& fi
     m.split_seed = requireCount(j["split"], "seed", file, 0);
     if (m.train_per_category + m.test_per_category > m.per_category)
       bad(file, "split asks for more clouds than the selection keeps");
+  } else if (m.kind == "washington-scenes") {
+    // One archive holds every video: rgbd-scenes/<place>/<place>_<n>/ frames and <place>_<n>.mat labels.
+    if (!j.contains("archive") || !j["archive"].is_object()) bad(file, "\"archive\" must be an object");
+    ManifestArchive a;
+    a.instance = m.name;
+    a.archive = requireString(j["archive"], "name", file);
+    if (!isArchiveName(a.archive)) bad(file, "archive \"" + a.archive + "\" is not a plain file name");
+    if (j["archive"].contains("bytes") && !j["archive"]["bytes"].is_null()) a.bytes = requireCount(j["archive"], "bytes", file, 1);
+    if (j["archive"].contains("sha256") && !j["archive"]["sha256"].is_null()) {
+      a.sha256 = requireString(j["archive"], "sha256", file);
+      if (!isSha256(*a.sha256)) bad(file, "sha256 of " + a.archive + " must be 64 hex digits");
+    }
+    m.archives.push_back(a);
+    if (!j.contains("scene_videos") || !j["scene_videos"].is_array() || j["scene_videos"].empty())
+      bad(file, "\"scene_videos\" must be a non-empty list");
+    for (const auto& v : j["scene_videos"]) {
+      const std::string name = requireString(v, "name", file);
+      if (!isName(name)) bad(file, "scene video \"" + name + "\" is not a valid name");
+      requireString(v, "place", file);
+      if (!v.contains("frames")) bad(file, "scene video \"" + name + "\" has no \"frames\" (a count, or null until known)");
+      if (!v["frames"].is_null()) requireCount(v, "frames", file, 1);
+    }
+    if (!j.contains("categories") || !j["categories"].is_array() || j["categories"].empty())
+      bad(file, "\"categories\" must be a non-empty list");
+    for (const auto& c : j["categories"]) m.categories.push_back(requireString(c, "name", file));
   } else {
     if (!j.contains("classes") || !j["classes"].is_array() || j["classes"].empty()) bad(file, "\"classes\" must be a list");
     for (const auto& c : j["classes"]) {

@@ -7,12 +7,13 @@
 #include <regex>
 #include <string_view>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "io/atomic_file.hpp"
+#include "io/bgr_raster.hpp"
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
+#include "io/png_codec.hpp"
 #include "segment/json_number.hpp"
 
 namespace ccvfh::segment {
@@ -87,6 +88,10 @@ nlohmann::json segmentsJson(const SceneInput& input, const SegmentOptions& opt, 
                 {"finite_points", lc.finite_points},
                 {"format", lc.format},
                 {"frame_conversion", lc.frame_conversion}};
+  if (lc.format == "rgbd-pair") {
+    j["input"]["depth_image"] = lc.depth_image.string();
+    j["input"]["camera"] = lc.camera.toJson();
+  }
   j["method"] = opt.method;
   j["method_used"] = seg.method;
   j["parameters"] = opt.toJson();
@@ -133,7 +138,7 @@ void writeSegmentation(const std::filesystem::path& dir, const SceneInput& input
   io::writeJsonFile(dir / "segments.json", segmentsJson(input, opt, seg, tool));
 }
 
-cv::Mat renderOverlay(const io::Cloud& cloud, const Segmentation& seg) {
+cv::Mat renderOverlay(const io::Cloud& cloud, const Segmentation& seg, const std::vector<std::string>& captions) {
   const bool organised = cloud.isOrganized() && cloud.height > 1;
   const int w = organised ? static_cast<int>(cloud.width) : 640;
   const int h = organised ? static_cast<int>(cloud.height) : 480;
@@ -173,17 +178,32 @@ cv::Mat renderOverlay(const io::Cloud& cloud, const Segmentation& seg) {
     }
     if (count == 0) continue;
     const cv::Point at(static_cast<int>(su / count) - 8, static_cast<int>(sv / count) + 8);
-    const std::string text = std::to_string(k + 1);
+    const std::string text = k < captions.size() ? captions[k] : std::to_string(k + 1);
     cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.8, cv::Scalar(0, 0, 0), 4, cv::LINE_AA);
     cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.8, cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
   }
   return img;
 }
 
-void writeOverlay(const std::filesystem::path& png, const io::Cloud& cloud, const Segmentation& seg) {
-  std::vector<uchar> buf;
-  if (!cv::imencode(".png", renderOverlay(cloud, seg), buf)) throw io::InputError(png, "cannot encode the overlay");
-  io::writeFileAtomic(png, std::string_view(reinterpret_cast<const char*>(buf.data()), buf.size()));
+void writeOverlay(const std::filesystem::path& png, const io::Cloud& cloud, const Segmentation& seg,
+                  const std::vector<std::string>& captions) {
+  io::writePng(png, io::rasterFromBgr(renderOverlay(cloud, seg, captions)));
+}
+
+Segmentation readSegmentationLabels(const std::filesystem::path& dir, const io::Cloud& cloud) {
+  const io::LabelImage labels = io::loadLabels(dir / "labels.pcd");
+  if (labels.labels.size() != cloud.size())
+    throw io::InputError(dir / "labels.pcd", "has " + std::to_string(labels.labels.size()) + " points but its scene has " +
+                                                 std::to_string(cloud.size()), "re-run ccvfh-segment on that scene");
+  Segmentation seg;
+  for (std::size_t i = 0; i < labels.labels.size(); ++i) {
+    const std::uint32_t k = labels.labels[i];
+    if (k == 0) continue;
+    if (k > 100000) throw io::InputError(dir / "labels.pcd", "has object label " + std::to_string(k), "re-run ccvfh-segment");
+    if (k > seg.objects.size()) seg.objects.resize(k);
+    seg.objects[k - 1].indices.push_back(static_cast<int>(i));
+  }
+  return seg;
 }
 
 }  // namespace ccvfh::segment

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -43,8 +44,15 @@ void writeSegmentation(const std::filesystem::path& dir, const SceneInput& input
 
 // The frame's colours with each object tinted and numbered by id. Organised clouds map point i to
 // pixel (i % width, i / width); unorganised ones are projected into a 640x480 image with the
-// Kinect v1 intrinsics f = 570.3, c = (320, 240).
-cv::Mat renderOverlay(const io::Cloud& cloud, const Segmentation& seg);
-void writeOverlay(const std::filesystem::path& png, const io::Cloud& cloud, const Segmentation& seg);
+// Kinect v1 intrinsics f = 570.3, c = (320, 240). Object k is labelled captions[k - 1] where
+// given (a predicted class, say), else with its id.
+cv::Mat renderOverlay(const io::Cloud& cloud, const Segmentation& seg, const std::vector<std::string>& captions = {});
+void writeOverlay(const std::filesystem::path& png, const io::Cloud& cloud, const Segmentation& seg,
+                  const std::vector<std::string>& captions = {});
+
+// The segmentation stored in a ccvfh-segment folder, as far as drawing needs it: the objects'
+// point indices from labels.pcd (id k = label k). Throws InputError when labels.pcd does not
+// match `cloud`'s size.
+Segmentation readSegmentationLabels(const std::filesystem::path& dir, const io::Cloud& cloud);
 
 }  // namespace ccvfh::segment

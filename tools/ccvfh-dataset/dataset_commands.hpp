@@ -16,6 +16,7 @@ DatasetCommand addSelectCommand(CLI::App& parent);        // manifest_commands.c
 DatasetCommand addGetCommand(CLI::App& parent);           // manifest_commands.cpp
 DatasetCommand addLabelSegmentsCommand(CLI::App& parent); // truth_commands.cpp
 DatasetCommand addRelabelCommand(CLI::App& parent);       // truth_commands.cpp
+DatasetCommand addLabelBoxesCommand(CLI::App& parent);    // box_truth_commands.cpp
 DatasetCommand addRobotForSceneCommand(CLI::App& parent); // scene_robot_commands.cpp
 DatasetCommand addGraspErrorsCommand(CLI::App& parent);   // scene_robot_commands.cpp
 

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const ccvfh::tools::DatasetCommand commands[] = {
       ccvfh::tools::addCheckCommand(app), ccvfh::tools::addArchivesCommand(app), ccvfh::tools::addSelectCommand(app), ccvfh::tools::addGetCommand(app),
-      ccvfh::tools::addLabelSegmentsCommand(app), ccvfh::tools::addRelabelCommand(app),
+      ccvfh::tools::addLabelSegmentsCommand(app), ccvfh::tools::addLabelBoxesCommand(app), ccvfh::tools::addRelabelCommand(app),
       ccvfh::tools::addRobotForSceneCommand(app), ccvfh::tools::addGraspErrorsCommand(app)};
   return ccvfh::tools::runTool(app, argc, argv, [&] {
     for (const auto& c : commands)

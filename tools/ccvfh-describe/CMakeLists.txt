@@ -1,3 +1,3 @@
 ccvfh_tool(ccvfh-describe
-  SOURCES main.cpp describe_options.cpp
-  DEPENDS ccvfh_describe ccvfh_io)
+  SOURCES main.cpp describe_options.cpp matched_segments.cpp
+  DEPENDS ccvfh_describe ccvfh_evaluate ccvfh_io)

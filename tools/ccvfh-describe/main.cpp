@@ -7,8 +7,10 @@
 #include "describe_options.hpp"
 #include "io/feature_table.hpp"
 #include "io/input_error.hpp"
+#include "matched_segments.hpp"
 #include "output_file.hpp"
 #include "progress_bar.hpp"
+#include "rgbd_input_options.hpp"
 #include "tool_runner.hpp"
 
 namespace d = ccvfh::describe;
@@ -22,14 +24,19 @@ int main(int argc, char** argv) {
   std::vector<std::filesystem::path> inputs;
   std::filesystem::path output, plot_input, plot_output;
   std::string label;
+  std::vector<std::string> matched;
   d::BatchOptions batch;
   ccvfh::tools::DescriptorFlags flags, plot_flags;
-  app.add_option("inputs", inputs, "PCD files, folders of PCDs, segments folders or Washington-layout datasets");
+  app.add_option("inputs", inputs, "PCD files, RGB-D colour images, folders of PCDs, segments folders or Washington-layout datasets");
   app.add_option("--output", output, "features CSV (a .json sidecar is written next to it); - for stdout, no sidecar");
   app.add_option("--label", label, "label for inputs that have none of their own");
   app.add_option("--jobs", batch.jobs, "worker threads (output is identical for any value)")->capture_default_str();
   app.add_flag("--strict", batch.strict, "stop (exit 2) at an unusable cloud instead of skipping it");
+  app.add_option("--matched", matched, "truth CSVs (ccvfh-dataset label-segments/label-boxes): describe only the "
+                                       "segments matched there, labelled with their class");
   ccvfh::tools::addDescriptorOptions(app, flags);
+  ccvfh::tools::RgbdInputFlags rgbd;
+  ccvfh::tools::addRgbdInputOptions(app, rgbd, false);
   CLI::App* plot = app.add_subcommand("plot", "Draw one object's descriptor as a bar chart with its parts marked");
   plot->fallthrough();  // -v/-q/--version after "plot" go to the main app
   plot->add_option("object", plot_input, "object PCD")->required();
@@ -51,7 +58,10 @@ int main(int argc, char** argv) {
     if (output.empty()) throw ccvfh::io::InputError("--output is required (the features CSV to write)");
     const d::DescribeOptions opt = flags.resolved();
     batch.check();
-    const auto items = d::collectInputs(inputs, label);
+    batch.load = rgbd.resolved();
+    auto items = d::collectInputs(inputs, label);
+    if (!matched.empty())
+      spdlog::info("--matched: {} unmatched segments left out", ccvfh::tools::keepMatchedSegments(items, matched));
     if (!d::descriptorIsDeterministic(opt.descriptor))
       spdlog::warn("{} (PCL's ESFEstimation) seeds rand() from the clock: rows differ between runs", opt.descriptor);
     ccvfh::tools::ProgressBar bar("describe");

@@ -15,5 +15,8 @@ struct EvalCommand {
 EvalCommand addSegmentationCommand(CLI::App& parent);  // segmentation_command.cpp
 EvalCommand addClassifyCommand(CLI::App& parent);      // classify_command.cpp
 EvalCommand addCompareCommand(CLI::App& parent);       // compare_command.cpp
+EvalCommand addDetectionCommand(CLI::App& parent);     // detection_command.cpp
+EvalCommand addOverlayCommand(CLI::App& parent);       // overlay_command.cpp
+EvalCommand addScoreCommand(CLI::App& parent);         // score_command.cpp
 
 }  // namespace ccvfh::tools

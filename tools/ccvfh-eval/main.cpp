@@ -12,7 +12,10 @@ int main(int argc, char** argv) {
   app.fallthrough();  // -v/-q after the subcommand name, as users type them
   const ccvfh::tools::EvalCommand commands[] = {ccvfh::tools::addSegmentationCommand(app),
                                                 ccvfh::tools::addClassifyCommand(app),
-                                                ccvfh::tools::addCompareCommand(app)};
+                                                ccvfh::tools::addCompareCommand(app),
+                                                ccvfh::tools::addDetectionCommand(app),
+                                                ccvfh::tools::addOverlayCommand(app),
+                                                ccvfh::tools::addScoreCommand(app)};
   return ccvfh::tools::runTool(app, argc, argv, [&] {
     for (const auto& c : commands)
       if (c.app->parsed()) return c.run();

@@ -4,6 +4,7 @@
 #include "io/cloud_io.hpp"
 #include "io/input_error.hpp"
 #include "progress_bar.hpp"
+#include "rgbd_input_options.hpp"
 #include "segment/segments_file.hpp"
 #include "segment_cli.hpp"
 #include "tool_runner.hpp"
@@ -14,14 +15,17 @@ int main(int argc, char** argv) {
                "ccvfh-segment"};
   ccvfh::tools::addCommonOptions(app);
   std::string scene, output, overlay;
-  app.add_option("SCENE", scene, "scene PCD (organised or not, NaNs allowed)")->required();
+  app.add_option("SCENE", scene, "scene PCD (organised or not, NaNs allowed) or the colour PNG/JPEG of an RGB-D pair")
+      ->required();
   app.add_option("--output", output, "output folder: object_NNN.pcd, labels.pcd, segments.json")->required();
   app.add_option("--overlay", overlay, "also write the frame with each object tinted and numbered (PNG)");
   ccvfh::segment::SegmentOptions opt;
   ccvfh::tools::addSegmentOptions(app, opt);
+  ccvfh::tools::RgbdInputFlags rgbd;
+  ccvfh::tools::addRgbdInputOptions(app, rgbd, true);
   return ccvfh::tools::runTool(app, argc, argv, [&] {
     opt.check();
-    const ccvfh::io::LoadedCloud loaded = ccvfh::io::loadCloud(scene);
+    const ccvfh::io::LoadedCloud loaded = ccvfh::io::loadCloud(scene, rgbd.resolved());
     ccvfh::segment::Segmentation seg;
     try {
       seg = ccvfh::segment::segmentScene(*loaded.cloud, opt);

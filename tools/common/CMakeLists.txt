@@ -1,4 +1,4 @@
-add_library(ccvfh_tool_support STATIC tool_runner.cpp progress_bar.cpp parse_watchdog.cpp output_file.cpp)
+add_library(ccvfh_tool_support STATIC tool_runner.cpp progress_bar.cpp parse_watchdog.cpp output_file.cpp rgbd_input_options.cpp)
 target_include_directories(ccvfh_tool_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(ccvfh_tool_support PRIVATE ${CCVFH_WARNINGS})
 target_compile_definitions(ccvfh_tool_support PRIVATE CCVFH_VERSION="${PROJECT_VERSION}")

@@ -1,9 +1,9 @@
 #include "evaluate/classification_metrics.hpp"
 
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
 
 #include "evaluate/classification_report.hpp"
+#include "io/png_codec.hpp"
 #include "support/test_support.hpp"
 
 namespace ccvfh::evaluate {
@@ -113,8 +113,8 @@ TEST(ClassificationReport, WritesAllFourFiles) {
   EXPECT_EQ(j["confusion"]["matrix"], nlohmann::json::parse("[[1,0],[1,0]]"));
   EXPECT_NE(test::readText(dir / "table.md").find("| Apple vs. all | 100% | 50.00% | 50.00% | 0.67 |"),
             std::string::npos);
-  const cv::Mat png = cv::imread((dir / "confusion.png").string());
-  EXPECT_FALSE(png.empty());
+  const io::RasterImage png = io::readPng(dir / "confusion.png", io::PngTarget::kRgb8);
+  EXPECT_GT(png.width, 0u);
   r.rows = {{"c.pcd", "", "lime", 1.0}};
   EXPECT_FALSE(scoreReport(r));
 }

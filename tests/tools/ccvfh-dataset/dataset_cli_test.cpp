@@ -102,8 +102,40 @@ TEST(MakefileDatasets, RefusesAnArchiveWithTheWrongChecksum) {
 TEST(CcvfhDataset, ShippedManifestsAreValid) {
   const std::string dir = std::string(CCVFH_SOURCE_DIR) + "/data-manifests/";
   const auto r = test::runTool("ccvfh-dataset", "check " + dir + "wrgbd-table1.json " + dir + "synth-table1.json " + dir +
-                                                    "paper-table2.json " + dir + "synth-table2.json");
+                                                    "paper-table2.json " + dir + "synth-table2.json " + dir +
+                                                    "wrgbd-scenes-v1.json");
   EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+// The Scenes v1 release as one tar: rgbd-scenes/<place>/<place>_<n>/ frames and <place>_<n>.mat.
+TEST(MakefileDatasets, FetchesAndUnpacksTheScenesArchiveFromALocalMirror) {
+  ScratchDir dir;
+  const fs::path src = dir / "mirror" / "src" / "rgbd-scenes" / "table";
+  fs::create_directories(src / "table_1");
+  test::writeText(src / "table_1" / "table_1_1.png", "png");
+  test::writeText(src / "table_1" / "table_1_1_depth.png", "png");
+  test::writeText(src / "table_1.mat", "mat");
+  ASSERT_EQ(sh("tar -cf " + shellQuote((dir / "mirror" / "rgbd-scenes.tar").string()) + " -C " +
+               shellQuote((dir / "mirror" / "src").string()) + " rgbd-scenes"), 0);
+  fs::create_directories(dir / "manifests");
+  test::writeText(dir / "manifests" / "wrgbd-scenes-v1.json", R"({
+  "manifest_version": 1, "name": "wrgbd-scenes-test", "kind": "washington-scenes", "source": "real",
+  "description": "mirror test", "archive_base_url": "https://example.invalid/none",
+  "archive": {"name": "rgbd-scenes.tar", "bytes": )" + std::to_string(fs::file_size(dir / "mirror" / "rgbd-scenes.tar")) +
+                                                               R"(, "sha256": ")" + sha256(dir / "mirror" / "rgbd-scenes.tar") + R"("},
+  "scene_videos": [{"name": "table_1", "place": "table", "frames": 1}],
+  "categories": [{"name": "bowl"}]})");
+  const std::string make = std::string("make -s -C ") + shellQuote(CCVFH_SOURCE_DIR) +
+                           " -f Makefile.datasets wrgbd-scenes DATA=" + shellQuote((dir / "data").string()) +
+                           " MANIFESTS=" + shellQuote((dir / "manifests").string()) + " WRGBD_SCENES_MIRROR=" +
+                           shellQuote((dir / "mirror").string()) + " BIN=" + shellQuote(CCVFH_TOOL_DIR) + " 2>" +
+                           shellQuote((dir / "make.err").string());
+  ASSERT_EQ(sh(make), 0) << test::readText(dir / "make.err");
+  const fs::path root = dir / "data" / "wrgbd-scenes" / "rgbd-scenes" / "table";
+  EXPECT_TRUE(fs::exists(root / "table_1" / "table_1_1_depth.png"));
+  EXPECT_TRUE(fs::exists(root / "table_1.mat"));
+  fs::remove_all(dir / "mirror");
+  EXPECT_EQ(sh(make), 0) << test::readText(dir / "make.err");  // done: nothing fetched again
 }
 
 TEST(CcvfhDataset, BrokenManifestIsExit2WithOneLine) {

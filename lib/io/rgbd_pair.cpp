@@ -1,0 +1,94 @@
+#include "io/rgbd_pair.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <limits>
+#include <string>
+
+#include "io/input_error.hpp"
+#include "io/jpeg_decoder.hpp"
+#include "io/png_codec.hpp"
+
+namespace ccvfh::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lowerExtension(const fs::path& path) {
+  std::string e = path.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+bool isColourImagePath(const fs::path& path) {
+  const std::string e = lowerExtension(path);
+  return e == ".png" || e == ".jpg" || e == ".jpeg";
+}
+
+fs::path depthImagePathFor(const fs::path& colour) {
+  return colour.parent_path() / (colour.stem().string() + "_depth.png");
+}
+
+LoadedCloud loadRgbdPair(const fs::path& colour, const fs::path& depth_given, const CameraIntrinsics& camera) {
+  if (depth_given.empty() && endsWith(colour.stem().string(), "_depth"))
+    throw InputError(colour, "is the depth half of an RGB-D pair", "pass the colour image; its depth is found beside it");
+  const fs::path depth = depth_given.empty() ? depthImagePathFor(colour) : depth_given;
+  std::error_code ec;
+  if (fs::exists(colour, ec) && !fs::exists(depth, ec))
+    throw InputError(colour, "has no depth image " + depth.filename().string() + " beside it",
+                     "an RGB-D pair needs <stem>_depth.png beside <stem>.png, or give the depth image explicitly");
+  const RasterImage rgb = lowerExtension(colour) == ".png" ? readPng(colour, PngTarget::kRgb8) : readJpeg(colour);
+  const RasterImage d = readPng(depth, PngTarget::kDepth16);
+  if (rgb.width != d.width || rgb.height != d.height)
+    throw InputError(depth, "is " + std::to_string(d.width) + "x" + std::to_string(d.height) + " but its colour image " +
+                                colour.filename().string() + " is " + std::to_string(rgb.width) + "x" + std::to_string(rgb.height),
+                     "the depth image must be registered to the colour image, pixel for pixel");
+  if (camera.width != 0 && (camera.width != d.width || camera.height != d.height))
+    throw InputError(depth, "is " + std::to_string(d.width) + "x" + std::to_string(d.height) + " but the camera is " +
+                                std::to_string(camera.width) + "x" + std::to_string(camera.height),
+                     "give the camera file of the camera that took it");
+
+  LoadedCloud out;
+  out.format = "rgbd-pair";
+  out.frame_conversion = "depth image -> optical (pinhole)";
+  out.has_color = true;
+  out.depth_image = depth;
+  out.camera = camera;
+  out.cloud.reset(new Cloud);
+  Cloud& c = *out.cloud;
+  c.resize(std::size_t{d.width} * d.height);
+  c.width = d.width;
+  c.height = d.height;
+  c.is_dense = false;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::uint32_t v = 0; v < d.height; ++v) {
+    for (std::uint32_t u = 0; u < d.width; ++u) {
+      const std::size_t i = std::size_t{v} * d.width + u;
+      pcl::PointXYZRGB& q = c[i];
+      q.r = rgb.bytes[3 * i];
+      q.g = rgb.bytes[3 * i + 1];
+      q.b = rgb.bytes[3 * i + 2];
+      const std::uint16_t raw = d.words[i];
+      if (raw == 0) {
+        q.x = q.y = q.z = nan;
+        continue;
+      }
+      const double z = raw / camera.depth_scale;
+      q.x = static_cast<float>((u - camera.cx) * z / camera.fx);
+      q.y = static_cast<float>((v - camera.cy) * z / camera.fy);
+      q.z = static_cast<float>(z);
+      ++out.finite_points;
+    }
+  }
+  if (out.finite_points == 0)
+    throw InputError(depth, "has no valid depth (every pixel is 0)", "check that this is the frame's depth image");
+  return out;
+}
+
+}  // namespace ccvfh::io

@@ -1,0 +1,139 @@
+#!/usr/bin/env bash
+# Recognition on real scenes (Washington RGB-D Scenes v1 layout): segment every frame, match the
+# segments to the video's labelled boxes, describe the matched objects with CVFH and Color-CVFH,
+# train on the training frames' objects and classify the test frames' objects. docs/scenes.md.
+#   scripts/scenes-table.sh FRAMES_DIR LABELS_MAT OUT_DIR
+# FRAMES_DIR holds <place>_<video>_<N>.png with <place>_<video>_<N>_depth.png beside each.
+#   TRAIN_FRAMES=A-B, TEST_FRAMES=C-D   frame ranges (default: first and second half of the frames present;
+#                                        for 125 frames 1-62 and 63-125). A TEST_FRAMES range that holds
+#                                        no frame present skips the held-out part (the cross-validation stays)
+#   CV_BLOCK=10                          blocked cross-validation on the training frames: each run of
+#                                        CV_BLOCK consecutive frames is held out in turn (0: none)
+#   JOBS, SEED, SEGMENT_METHOD (default organized), SEGMENT_ARGS, DESCRIBE_ARGS, TRAIN_ARGS, CAMERA (JSON)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+PIPELINE_NAME=scenes-table
+source "$root/scripts/lib/pipeline.sh"
+[[ $# -eq 3 ]] || die "usage: scripts/scenes-table.sh FRAMES_DIR LABELS_MAT OUT_DIR"
+frames_dir=$1 mat=$2 out=$3
+jobs=${JOBS:-$(nproc)} method=${SEGMENT_METHOD:-organized} seed=${SEED:-1} cv_block=${CV_BLOCK:-10}
+require_tools ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-dataset
+[[ -d "$frames_dir" ]] || die "$frames_dir is not a folder of frames"
+[[ -f "$mat" ]] || die "$mat does not exist (the video's label file, <place>_<video>.mat)"
+camera_args=()
+[[ -n "${CAMERA:-}" ]] && camera_args=(--camera "$CAMERA")
+mkdir -p "$out/segments"
+
+# "<frame number> <colour image>" for every colour image with a frame number, by frame number.
+find "$frames_dir" -maxdepth 1 -name '*.png' ! -name '*_depth.png' | sed -n 's#^\(.*_\([0-9][0-9]*\)\.png\)$#\2 \1#p' \
+  | sort -n > "$out/frames.txt"
+[[ -s "$out/frames.txt" ]] || die "$frames_dir: no <place>_<video>_<N>.png frames"
+nframes=$(wc -l < "$out/frames.txt")
+first=$(head -1 "$out/frames.txt" | cut -d' ' -f1) last=$(tail -1 "$out/frames.txt" | cut -d' ' -f1)
+half=$(sed -n "$(( nframes > 1 ? nframes / 2 : 1 ))p" "$out/frames.txt" | cut -d' ' -f1)
+train_range=${TRAIN_FRAMES:-$first-$half} test_range=${TEST_FRAMES:-$((half + 1))-$last}
+range_ok() { [[ $1 =~ ^[0-9]+-[0-9]+$ ]] && (( ${1%-*} <= ${1#*-} )); }
+range_ok "$train_range" || die "TRAIN_FRAMES=$train_range is not A-B"
+range_ok "$test_range" || die "TEST_FRAMES=$test_range is not C-D"
+# frames_in A B: the frame numbers present in [A, B]
+frames_in() { awk -v a="$1" -v b="$2" '$1 >= a && $1 <= b { print $1 }' "$out/frames.txt"; }
+mapfile -t train_frames < <(frames_in "${train_range%-*}" "${train_range#*-}")
+mapfile -t test_frames < <(frames_in "${test_range%-*}" "${test_range#*-}")
+(( ${#train_frames[@]} > 0 )) || die "TRAIN_FRAMES=$train_range holds no frame of $frames_dir"
+if (( ${#test_frames[@]} == 0 )); then
+  [[ -n "${TEST_FRAMES:-}" ]] || die "$frames_dir: too few frames for a training and a test half"
+  log "TEST_FRAMES=$test_range holds no frame of $frames_dir: the held-out evaluation is skipped"
+fi
+log "$nframes frames; training frames $train_range (${#train_frames[@]}), test frames $test_range (${#test_frames[@]})"
+
+# Frames are independent: segment and match them $jobs at a time.
+segment_frame() {
+  local n=$1 png=$2
+  local cam=()
+  [[ -n "${CAMERA:-}" ]] && cam=(--camera "$CAMERA")
+  step "segment frame $n" "$out/segments/$n" ccvfh-segment -q "$png" --method "$method" --seed "$seed" \
+    "${cam[@]}" ${SEGMENT_ARGS:-} --output "$out/segments/$n"
+  step "match frame $n" "$out/segments/$n.truth.csv" ccvfh-dataset -q label-boxes "$out/segments/$n" --boxes "$mat" \
+    --frame "$n" --output "$out/segments/$n.truth.csv"
+}
+export -f segment_frame step log die
+export out mat method seed PIPELINE_NAME FORCE PATH SEGMENT_ARGS CAMERA
+# One line per frame, "N path": the path may hold spaces, so it is the rest of the line.
+while read -r n png; do printf '%s\0%s\0' "$n" "$png"; done < "$out/frames.txt" \
+  | xargs -0 -n2 -P "$jobs" bash -c 'segment_frame "$1" "$2"' _
+
+seg_dirs() { local n; for n in "$@"; do printf '%s\n' "$out/segments/$n"; done; }
+truth_of() { local n; for n in "$@"; do printf '%s\n' "$out/segments/$n.truth.csv"; done; }
+mapfile -t all_dirs < <(cut -d' ' -f1 "$out/frames.txt" | while read -r n; do seg_dirs "$n"; done)
+mapfile -t all_truth < <(cut -d' ' -f1 "$out/frames.txt" | while read -r n; do truth_of "$n"; done)
+
+held_out=$(( ${#test_frames[@]} > 0 ))
+mapfile -t test_dirs < <(seg_dirs "${test_frames[@]}")
+mapfile -t train_dirs < <(seg_dirs "${train_frames[@]}")
+if (( held_out )); then
+  step "detection, test frames" "$out/detection.json" ccvfh-eval -q detection --boxes "$mat" "${test_dirs[@]}" \
+    --output "$out/detection.json"
+fi
+step "detection, training frames" "$out/detection-train.json" ccvfh-eval -q detection --boxes "$mat" "${train_dirs[@]}" \
+  --output "$out/detection-train.json"
+
+# labelled SET FEATURES FRAME...: the rows of FEATURES whose segment matched a box in one of the frames.
+labelled() {
+  local set=$1 features=$2 truth; shift 2
+  mapfile -t truth < <(truth_of "$@")
+  step "label $set" "$set" ccvfh-dataset -q relabel "$features" --truth "${truth[@]}" --output "$set"
+}
+
+for d in cvfh color-cvfh; do
+  mkdir -p "$out/$d"
+  step "describe $d" "$out/$d/objects.csv" ccvfh-describe -q "${all_dirs[@]}" --matched "${all_truth[@]}" \
+    --descriptor "$d" --jobs "$jobs" "${camera_args[@]}" ${DESCRIBE_ARGS:-} --output "$out/$d/objects.csv"
+  labelled "$out/$d/train.csv" "$out/$d/objects.csv" "${train_frames[@]}"
+  step "train $d" "$out/$d/model.yml" ccvfh-train -q "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
+    --expect-descriptor "$d" --output "$out/$d/model.yml"
+  if (( held_out )); then
+    labelled "$out/$d/test.csv" "$out/$d/objects.csv" "${test_frames[@]}"
+    step "evaluate $d" "$out/$d/eval" ccvfh-eval -q classify --model "$out/$d/model.yml" "$out/$d/test.csv" --output "$out/$d/eval"
+  fi
+
+  # Blocked cross-validation on the training frames: consecutive frames see the table from almost
+  # the same place, so a random split would test on near-copies of training views.
+  (( cv_block > 0 )) || continue
+  folds=()
+  for (( b = 0; b * cv_block < ${#train_frames[@]}; b++ )); do
+    held=("${train_frames[@]:b * cv_block:cv_block}")
+    rest=("${train_frames[@]:0:b * cv_block}" "${train_frames[@]:(b + 1) * cv_block}")
+    f="$out/$d/cv/fold$b"
+    mkdir -p "$f"
+    labelled "$f/train.csv" "$out/$d/objects.csv" "${rest[@]}"
+    labelled "$f/test.csv" "$out/$d/objects.csv" "${held[@]}"
+    step "train $d fold $b" "$f/model.yml" ccvfh-train -q "$f/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
+      --expect-descriptor "$d" --output "$f/model.yml"
+    step "evaluate $d fold $b" "$f/eval" ccvfh-eval -q classify --model "$f/model.yml" "$f/test.csv" --output "$f/eval"
+    folds+=("$f/eval/predictions.csv")
+  done
+  step "score $d cross-validation" "$out/$d/cv/eval" ccvfh-eval -q score "${folds[@]}" --descriptor "$d" \
+    --output "$out/$d/cv/eval"
+done
+
+if (( held_out )); then
+  step "compare" "$out/comparison" ccvfh-eval -q compare "$out/cvfh/eval/metrics.json" "$out/color-cvfh/eval/metrics.json" \
+    --names CVFH,Color-CVFH --output "$out/comparison"
+fi
+if (( cv_block > 0 )); then
+  step "compare cross-validation" "$out/comparison-cv" ccvfh-eval -q compare "$out/cvfh/cv/eval/metrics.json" \
+    "$out/color-cvfh/cv/eval/metrics.json" --names CVFH,Color-CVFH --output "$out/comparison-cv"
+fi
+# One frame with each object's predicted class on it: the middle test frame, classified by the
+# model; without test frames, the middle training frame, classified by the fold that held it out.
+if (( held_out )); then
+  shown=${test_frames[$(( ${#test_frames[@]} / 2 ))]} predictions="$out/color-cvfh/eval/predictions.csv"
+elif (( cv_block > 0 )); then
+  i=$(( ${#train_frames[@]} / 2 ))
+  shown=${train_frames[$i]} predictions="$out/color-cvfh/cv/fold$(( i / cv_block ))/eval/predictions.csv"
+fi
+if [[ -n "${shown:-}" ]]; then
+  step "overlay frame $shown" "$out/overlay-frame$shown.png" ccvfh-eval -q overlay "$out/segments/$shown" \
+    --predictions "$predictions" --output "$out/overlay-frame$shown.png"
+fi
+log "real scenes: $out/comparison/comparison.md (held-out), $out/comparison-cv/comparison.md (cross-validation), $out/detection.json"
