@@ -138,6 +138,23 @@ TEST(MakefileDatasets, FetchesAndUnpacksTheScenesArchiveFromALocalMirror) {
   EXPECT_EQ(sh(make), 0) << test::readText(dir / "make.err");  // done: nothing fetched again
 }
 
+TEST(CcvfhDataset, DamagedOrForeignLabelFileIsExit2WithOneLine) {
+  ScratchDir dir;
+  fs::create_directories(dir / "seg");
+  test::writeText(dir / "seg" / "segments.json", R"({"input": {"path": "table_1_1.png"}, "objects": []})");
+  test::writeText(dir / "garbage.mat", std::string(200, 'z'));
+  test::writeText(dir / "text.mat", "MATLAB 5.0 MAT-file, but only this line\n");
+  for (const char* mat : {"garbage.mat", "text.mat", "missing.mat"}) {
+    const auto r = test::runTool("ccvfh-dataset", "label-boxes " + shellQuote((dir / "seg").string()) + " --boxes " +
+                                                      shellQuote((dir / mat).string()) + " --output " +
+                                                      shellQuote((dir / "t.csv").string()));
+    EXPECT_EQ(r.exit_code, 2) << mat << ": " << r.err;
+    EXPECT_NE(r.err.find(mat), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "t.csv"));
+  }
+}
+
 TEST(CcvfhDataset, BrokenManifestIsExit2WithOneLine) {
   ScratchDir dir;
   test::writeText(dir / "m.json", R"({"manifest_version": 1, "name": "x", "kind": "washington-objects",
