@@ -46,23 +46,30 @@ if (( ${#test_frames[@]} == 0 )); then
 fi
 log "$nframes frames; training frames $train_range (${#train_frames[@]}), test frames $test_range (${#test_frames[@]})"
 
-# Frames are independent: segment and match them $jobs at a time.
-segment_frame() {
-  local n=$1 png=$2
-  local cam=()
-  [[ -n "${CAMERA:-}" ]] && cam=(--camera "$CAMERA")
-  step "segment frame $n" "$out/segments/$n" ccvfh-segment -q "$png" --method "$method" --seed "$seed" \
-    "${cam[@]}" ${SEGMENT_ARGS:-} --output "$out/segments/$n"
-  step "match frame $n" "$out/segments/$n.truth.csv" ccvfh-dataset -q label-boxes "$out/segments/$n" --boxes "$mat" \
+# One ccvfh-segment call for every frame (segments/<frame file stem>/ each), then each frame's
+# segments matched to its boxes, $jobs at a time.
+mapfile -t pngs < <(cut -d' ' -f2- "$out/frames.txt")
+cam=()
+[[ -n "${CAMERA:-}" ]] && cam=(--camera "$CAMERA")
+seg_out="$out/segments/all"  # a single scene is written into the folder itself: give it its name
+(( nframes > 1 )) || seg_out="$out/segments/all/$(basename "${pngs[0]}" .png)"
+step "segment $nframes frames" "$seg_out" ccvfh-segment -q "${pngs[@]}" --jobs "$jobs" --method "$method" \
+  --seed "$seed" "${cam[@]}" ${SEGMENT_ARGS:-} --output "$seg_out"
+match_frame() {
+  local n=$1 png=$2 dir
+  dir="$out/segments/all/$(basename "$png" .png)"
+  step "match frame $n" "$out/segments/$n.truth.csv" ccvfh-dataset -q label-boxes "$dir" --boxes "$mat" \
     --frame "$n" --output "$out/segments/$n.truth.csv"
 }
-export -f segment_frame step log die
-export out mat method seed PIPELINE_NAME FORCE PATH SEGMENT_ARGS CAMERA
+export -f match_frame step log die
+export out mat PIPELINE_NAME FORCE PATH
 # One line per frame, "N path": the path may hold spaces, so it is the rest of the line.
 while read -r n png; do printf '%s\0%s\0' "$n" "$png"; done < "$out/frames.txt" \
-  | xargs -0 -n2 -P "$jobs" bash -c 'segment_frame "$1" "$2"' _
+  | xargs -0 -n2 -P "$jobs" bash -c 'match_frame "$1" "$2"' _
 
-seg_dirs() { local n; for n in "$@"; do printf '%s\n' "$out/segments/$n"; done; }
+declare -A stem_of
+while read -r n png; do stem_of[$n]=$(basename "$png" .png); done < "$out/frames.txt"
+seg_dirs() { local n; for n in "$@"; do printf '%s\n' "$out/segments/all/${stem_of[$n]}"; done; }
 truth_of() { local n; for n in "$@"; do printf '%s\n' "$out/segments/$n.truth.csv"; done; }
 mapfile -t all_dirs < <(cut -d' ' -f1 "$out/frames.txt" | while read -r n; do seg_dirs "$n"; done)
 mapfile -t all_truth < <(cut -d' ' -f1 "$out/frames.txt" | while read -r n; do truth_of "$n"; done)
@@ -133,7 +140,7 @@ elif (( cv_block > 0 )); then
   shown=${train_frames[$i]} predictions="$out/color-cvfh/cv/fold$(( i / cv_block ))/eval/predictions.csv"
 fi
 if [[ -n "${shown:-}" ]]; then
-  step "overlay frame $shown" "$out/overlay-frame$shown.png" ccvfh-eval -q overlay "$out/segments/$shown" \
+  step "overlay frame $shown" "$out/overlay-frame$shown.png" ccvfh-eval -q overlay "$out/segments/all/${stem_of[$shown]}" \
     --predictions "$predictions" --output "$out/overlay-frame$shown.png"
 fi
 log "real scenes: $out/comparison/comparison.md (held-out), $out/comparison-cv/comparison.md (cross-validation), $out/detection.json"

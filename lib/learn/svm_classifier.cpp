@@ -1,14 +1,12 @@
 #include "learn/svm_classifier.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <functional>
 #include <map>
-#include <mutex>
-#include <thread>
 
 #include "io/input_error.hpp"
+#include "io/parallel_for.hpp"
 #include "learn/data_split.hpp"
 
 namespace ccvfh::learn {
@@ -68,38 +66,6 @@ double balancedAccuracy(const std::vector<int>& truth, const std::vector<int>& p
   return present ? sum / present : 0.0;
 }
 
-// Runs task(i) for i in [0, count) on `jobs` threads. Results go to pre-sized slots, so the
-// outcome never depends on the order in which tasks finish. The first exception is rethrown.
-void parallelFor(std::size_t count, int jobs, const std::function<void(std::size_t)>& task,
-                 const io::ProgressCallback& progress) {
-  std::atomic<std::size_t> next{0};
-  std::size_t done = 0;
-  std::mutex mutex;
-  std::exception_ptr error;
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t i = next++;
-      if (i >= count) return;
-      try {
-        task(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-        next = count;
-        return;
-      }
-      std::lock_guard<std::mutex> lock(mutex);
-      ++done;
-      if (progress) progress(done, count);
-    }
-  };
-  const int n = std::max(1, std::min<int>(jobs, static_cast<int>(count)));
-  std::vector<std::thread> threads;
-  for (int t = 1; t < n; ++t) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
-}
 
 }  // namespace
 
@@ -244,7 +210,7 @@ SvmClassifier trainClassifier(const io::FeatureTable& t, const TrainOptions& o, 
       p.fold_scores.assign(o.folds, 0.0);
       cvr.grid.push_back(p);
     }
-  parallelFor(cvr.grid.size() * o.folds, o.jobs, [&](std::size_t task) {
+  io::parallelFor(cvr.grid.size() * o.folds, o.jobs, [&](std::size_t task) {
     GridPoint& p = cvr.grid[task / o.folds];
     const Fold& fo = folds[task % o.folds];
     const auto svm = fitSvm(fo.train_x, fo.train_y, o.kernel, p.c, p.gamma, fo.weights);

@@ -2,3 +2,4 @@ ccvfh_stage_library(ccvfh_segment
   SOURCES segment_options.cpp segmentation.cpp plane_fit.cpp organized_helpers.cpp
           organized_segmentation.cpp ransac_euclidean.cpp segments_file.cpp
   DEPENDS ccvfh_io ccvfh_pcl ccvfh_opencv)
+target_sources(ccvfh_segment PRIVATE scene_batch.cpp)

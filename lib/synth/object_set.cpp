@@ -6,7 +6,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/json_file.hpp"
-#include "synth/parallel.hpp"
+#include "io/parallel_for.hpp"
 
 namespace ccvfh::synth {
 namespace fs = std::filesystem;
@@ -171,7 +171,7 @@ ObjectSetSummary generateObjectSet(const ObjectSetOptions& o, const io::Progress
   io::ensureDirectory(o.output);
   for (const auto& m : models) io::ensureDirectory(o.output / "rgbd-dataset" / m.category / m.instance);
   std::vector<std::size_t> points(plans.size(), 0);
-  parallelFor(plans.size(), o.jobs, [&](std::size_t i) {
+  io::parallelFor(plans.size(), o.jobs, [&](std::size_t i) {
     const auto pts = renderCapture(o, models[plans[i].model], plans[i]);
     points[i] = pts.size();
     writeWashingtonPcd(o.output / plans[i].relative_path, pts);

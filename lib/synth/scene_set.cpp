@@ -13,7 +13,7 @@
 #include "synth/catalogue.hpp"
 #include "synth/kinect_model.hpp"
 #include "synth/object_set.hpp"
-#include "synth/parallel.hpp"
+#include "io/parallel_for.hpp"
 
 namespace ccvfh::synth {
 namespace {
@@ -212,7 +212,7 @@ SceneSetSummary generateScenes(const SceneSetOptions& o, const io::ProgressCallb
   o.check();
   io::ensureDirectory(o.output);
   std::vector<nlohmann::json> index(static_cast<std::size_t>(o.count));
-  parallelFor(static_cast<std::size_t>(o.count), o.jobs, [&](std::size_t i) {
+  io::parallelFor(static_cast<std::size_t>(o.count), o.jobs, [&](std::size_t i) {
     const int s = o.first_index + static_cast<int>(i);
     const SceneResult r = renderScene(o, s);
     const std::string name = sceneName(s);

@@ -12,10 +12,10 @@
 
 #include "io/progress.hpp"
 
-namespace ccvfh::synth {
+namespace ccvfh::io {
 
 inline void parallelFor(std::size_t n, int jobs, const std::function<void(std::size_t)>& work,
-                        const io::ProgressCallback& progress) {
+                        const ProgressCallback& progress) {
   unsigned threads = jobs > 0 ? static_cast<unsigned>(jobs) : std::max(1u, std::thread::hardware_concurrency());
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
   std::atomic<std::size_t> next{0};
@@ -50,4 +50,4 @@ inline void parallelFor(std::size_t n, int jobs, const std::function<void(std::s
   if (error) std::rethrow_exception(error);
 }
 
-}  // namespace ccvfh::synth
+}  // namespace ccvfh::io
