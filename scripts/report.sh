@@ -9,6 +9,7 @@ BIN=${BIN:-$root/build/bin}
 get() { "$BIN/ccvfh-dataset" get "$t1_manifest" "$1"; }
 # The "overall" block of a JSON file written by a tool, as it stands there.
 json_block() { sed -n "/^  \"$2\": {/,/^  }/p" "$1"; }
+macro_f1() { json_block "$1" macro | sed -n 's/^ *"f1": \([0-9.e-]*\),*$/\1/p'; }
 
 cat <<EOT
 # ccvfh reproduction report
@@ -81,6 +82,8 @@ $(json_block "$scenes/detection-train.json" overall)
 
 ### Blocked cross-validation over frames 1-62 (runs of 10 consecutive frames held out in turn)
 $(cat "$scenes/comparison-cv/comparison.md")
+
+Macro F1 (\`"macro"\` of each metrics.json): CVFH $(macro_f1 "$scenes/cvfh/cv/eval/metrics.json"), Color-CVFH $(macro_f1 "$scenes/color-cvfh/cv/eval/metrics.json").
 EOT
 if [[ -f "$scenes/comparison/comparison.md" ]]; then
   cat <<EOT
@@ -92,6 +95,8 @@ $(json_block "$scenes/detection.json" overall)
 \`\`\`
 
 $(cat "$scenes/comparison/comparison.md")
+
+Macro F1: CVFH $(macro_f1 "$scenes/cvfh/eval/metrics.json"), Color-CVFH $(macro_f1 "$scenes/color-cvfh/eval/metrics.json").
 EOT
 else
   echo

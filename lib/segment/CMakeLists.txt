@@ -3,3 +3,4 @@ ccvfh_stage_library(ccvfh_segment
           organized_segmentation.cpp ransac_euclidean.cpp segments_file.cpp
   DEPENDS ccvfh_io ccvfh_pcl ccvfh_opencv)
 target_sources(ccvfh_segment PRIVATE scene_batch.cpp)
+target_sources(ccvfh_segment PRIVATE overlay.cpp)

@@ -5,6 +5,7 @@
 #include "io/input_error.hpp"
 #include "io/parallel_for.hpp"
 #include "segment/segmentation.hpp"
+#include "segment/overlay.hpp"
 #include "segment/segments_file.hpp"
 
 namespace ccvfh::segment {

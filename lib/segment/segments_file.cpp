@@ -7,13 +7,9 @@
 #include <regex>
 #include <string_view>
 
-#include <opencv2/imgproc.hpp>
-
 #include "io/atomic_file.hpp"
-#include "io/bgr_raster.hpp"
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
-#include "io/png_codec.hpp"
 #include "segment/json_number.hpp"
 
 namespace ccvfh::segment {
@@ -136,74 +132,6 @@ void writeSegmentation(const std::filesystem::path& dir, const SceneInput& input
   }
   io::saveLabels(dir / "labels.pcd", labelCloud(cloud, seg));
   io::writeJsonFile(dir / "segments.json", segmentsJson(input, opt, seg, tool));
-}
-
-cv::Mat renderOverlay(const io::Cloud& cloud, const Segmentation& seg, const std::vector<std::string>& captions) {
-  const bool organised = cloud.isOrganized() && cloud.height > 1;
-  const int w = organised ? static_cast<int>(cloud.width) : 640;
-  const int h = organised ? static_cast<int>(cloud.height) : 480;
-  cv::Mat img(h, w, CV_8UC3, cv::Scalar(0, 0, 0));
-  std::vector<int> pixel(cloud.size(), -1);
-  std::vector<float> zbuf(static_cast<std::size_t>(w) * h, INFINITY);
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const auto& p = cloud[i];
-    int u, v;
-    if (organised) {
-      u = static_cast<int>(i % cloud.width);
-      v = static_cast<int>(i / cloud.width);
-    } else {
-      if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) || p.z <= 0) continue;
-      u = static_cast<int>(std::lround(570.3 * p.x / p.z + 320.0));
-      v = static_cast<int>(std::lround(570.3 * p.y / p.z + 240.0));
-      if (u < 0 || v < 0 || u >= w || v >= h) continue;
-      if (p.z >= zbuf[v * w + u]) continue;  // nearest point wins the pixel
-      zbuf[v * w + u] = p.z;
-    }
-    pixel[i] = v * w + u;
-    img.at<cv::Vec3b>(v, u) = cv::Vec3b(p.b, p.g, p.r);
-  }
-  // Distinct hues by golden-ratio steps, so neighbouring ids do not look alike.
-  for (std::size_t k = 0; k < seg.objects.size(); ++k) {
-    cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(static_cast<int>(std::fmod(k * 0.618034, 1.0) * 180), 255, 255));
-    cv::Mat bgr;
-    cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
-    const cv::Vec3b tint = bgr.at<cv::Vec3b>(0, 0);
-    long su = 0, sv = 0, count = 0;
-    for (int i : seg.objects[k].indices) {
-      if (pixel[i] < 0) continue;
-      const int u = pixel[i] % w, v = pixel[i] / w;
-      cv::Vec3b& c = img.at<cv::Vec3b>(v, u);
-      for (int ch = 0; ch < 3; ++ch) c[ch] = static_cast<unsigned char>((c[ch] + 2 * tint[ch]) / 3);
-      su += u; sv += v; ++count;
-    }
-    if (count == 0) continue;
-    const cv::Point at(static_cast<int>(su / count) - 8, static_cast<int>(sv / count) + 8);
-    const std::string text = k < captions.size() ? captions[k] : std::to_string(k + 1);
-    cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.8, cv::Scalar(0, 0, 0), 4, cv::LINE_AA);
-    cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.8, cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
-  }
-  return img;
-}
-
-void writeOverlay(const std::filesystem::path& png, const io::Cloud& cloud, const Segmentation& seg,
-                  const std::vector<std::string>& captions) {
-  io::writePng(png, io::rasterFromBgr(renderOverlay(cloud, seg, captions)));
-}
-
-Segmentation readSegmentationLabels(const std::filesystem::path& dir, const io::Cloud& cloud) {
-  const io::LabelImage labels = io::loadLabels(dir / "labels.pcd");
-  if (labels.labels.size() != cloud.size())
-    throw io::InputError(dir / "labels.pcd", "has " + std::to_string(labels.labels.size()) + " points but its scene has " +
-                                                 std::to_string(cloud.size()), "re-run ccvfh-segment on that scene");
-  Segmentation seg;
-  for (std::size_t i = 0; i < labels.labels.size(); ++i) {
-    const std::uint32_t k = labels.labels[i];
-    if (k == 0) continue;
-    if (k > 100000) throw io::InputError(dir / "labels.pcd", "has object label " + std::to_string(k), "re-run ccvfh-segment");
-    if (k > seg.objects.size()) seg.objects.resize(k);
-    seg.objects[k - 1].indices.push_back(static_cast<int>(i));
-  }
-  return seg;
 }
 
 }  // namespace ccvfh::segment

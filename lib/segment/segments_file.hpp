@@ -1,13 +1,12 @@
 #pragma once
 // Writing a segmentation to disk: object_NNN.pcd, labels.pcd and segments.json (the layout is
-// fixed by ../shared/design/pipeline.md and documented in docs/segment.md), and the overlay PNG.
+// fixed by ../shared/design/pipeline.md and documented in docs/segment.md).
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/core.hpp>
 
 #include "io/cloud_io.hpp"
 #include "segment/segmentation.hpp"
@@ -41,18 +40,5 @@ nlohmann::json segmentsJson(const SceneInput& input, const SegmentOptions& opt, 
 // atomically; stale object_NNN.pcd files from an earlier run with more objects are removed.
 void writeSegmentation(const std::filesystem::path& dir, const SceneInput& input, const SegmentOptions& opt,
                        const Segmentation& seg, const std::string& tool);
-
-// The frame's colours with each object tinted and numbered by id. Organised clouds map point i to
-// pixel (i % width, i / width); unorganised ones are projected into a 640x480 image with the
-// Kinect v1 intrinsics f = 570.3, c = (320, 240). Object k is labelled captions[k - 1] where
-// given (a predicted class, say), else with its id.
-cv::Mat renderOverlay(const io::Cloud& cloud, const Segmentation& seg, const std::vector<std::string>& captions = {});
-void writeOverlay(const std::filesystem::path& png, const io::Cloud& cloud, const Segmentation& seg,
-                  const std::vector<std::string>& captions = {});
-
-// The segmentation stored in a ccvfh-segment folder, as far as drawing needs it: the objects'
-// point indices from labels.pcd (id k = label k). Throws InputError when labels.pcd does not
-// match `cloud`'s size.
-Segmentation readSegmentationLabels(const std::filesystem::path& dir, const io::Cloud& cloud);
 
 }  // namespace ccvfh::segment

@@ -11,7 +11,7 @@
 #include "io/cloud_io.hpp"
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
-#include "segment/segments_file.hpp"
+#include "segment/overlay.hpp"
 #include "tool_runner.hpp"
 
 namespace ccvfh::tools {

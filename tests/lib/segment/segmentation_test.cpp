@@ -7,6 +7,7 @@
 
 #include "io/input_error.hpp"
 #include "lib/segment/synthetic_scene.hpp"
+#include "segment/overlay.hpp"
 #include "segment/segments_file.hpp"
 
 namespace ccvfh::segment {

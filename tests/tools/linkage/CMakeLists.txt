@@ -1,0 +1,2 @@
+ccvfh_add_test(linkage_test SOURCES linked_libraries_test.cpp DEPENDS ccvfh_io
+  TOOLS ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-grasp ccvfh-synth ccvfh-dataset)

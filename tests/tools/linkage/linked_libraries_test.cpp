@@ -1,0 +1,58 @@
+// What each tool makes the dynamic loader map at start-up (docs/conventions.md, "Start-up"). A
+// tool that links Debian's OpenCV imgcodecs gets GDAL and some 140 more libraries, and a quarter
+// of a second of start-up with them; the bounds keep such a dependency from coming back unseen.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/test_support.hpp"
+
+namespace ccvfh {
+namespace {
+
+std::string lddOf(const std::string& tool) {
+  const std::string cmd = "ldd " + test::shellQuote(std::string(CCVFH_TOOL_DIR) + "/" + tool) + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  char buf[4096];
+  while (pipe && fgets(buf, sizeof buf, pipe.get())) out += buf;
+  return out;
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+struct Bound {
+  const char* tool;
+  int max_libraries;  // measured count (commit of this test) plus a margin of about 20 %
+};
+
+class LinkedLibraries : public ::testing::TestWithParam<Bound> {};
+
+TEST_P(LinkedLibraries, NoGdalAndNoMoreLibrariesThanTheBound) {
+  const Bound b = GetParam();
+  const std::string ldd = lddOf(b.tool);
+  ASSERT_NE(ldd.find("libc.so"), std::string::npos) << ldd;  // ldd did run on a dynamic executable
+  EXPECT_EQ(ldd.find("libgdal"), std::string::npos) << b.tool << " links GDAL (through OpenCV imgcodecs?)\n" << ldd;
+  EXPECT_EQ(ldd.find("libopencv_imgcodecs"), std::string::npos) << b.tool << "\n" << ldd;
+  EXPECT_LE(lines(ldd), b.max_libraries) << b.tool << "\n" << ldd;
+}
+
+INSTANTIATE_TEST_SUITE_P(Tools, LinkedLibraries,
+                         ::testing::Values(Bound{"ccvfh-segment", 45}, Bound{"ccvfh-describe", 45},
+                                           Bound{"ccvfh-train", 30}, Bound{"ccvfh-eval", 85},
+                                           Bound{"ccvfh-grasp", 12}, Bound{"ccvfh-synth", 15},
+                                           Bound{"ccvfh-dataset", 55}),
+                         [](const auto& info) {
+                           std::string n = info.param.tool;
+                           for (auto& c : n) if (c == '-') c = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace ccvfh
