@@ -23,21 +23,25 @@ for d in cvfh color-cvfh; do
     --expect-descriptor "$d" --output "$out/$d/model.yml"
 done
 
-# Scenes are independent: segment and match them $jobs at a time.
-segment_scene() {
+find "$scenes" -maxdepth 1 -name 'scene_*.pcd' ! -name '*_labels.pcd' | sort > "$out/scenes.txt"
+[[ -s "$out/scenes.txt" ]] || die "$scenes: no scene_NNN.pcd files (make -f Makefile.datasets synth-table2)"
+mapfile -t scene_pcds < "$out/scenes.txt"
+# One ccvfh-segment call for all scenes (segments/<scene name>/ each; a single scene is written
+# into the folder itself, so it gets its name here), then each scene matched, $jobs at a time.
+seg_out="$out/segments"
+(( ${#scene_pcds[@]} > 1 )) || seg_out="$out/segments/$(basename "${scene_pcds[0]}" .pcd)"
+log "segmenting ${#scene_pcds[@]} scenes ($method)"
+step "segment ${#scene_pcds[@]} scenes" "$seg_out" ccvfh-segment -q "${scene_pcds[@]}" --jobs "$jobs" \
+  --method "$method" --seed "$seed" --output "$seg_out"
+match_scene() {
   local pcd=$1 name
   name=$(basename "$pcd" .pcd)
-  step "segment $name" "$out/segments/$name" ccvfh-segment -q "$pcd" --method "$method" --seed "$seed" \
-    --output "$out/segments/$name"
   step "match $name" "$out/segments/$name.truth.csv" ccvfh-dataset -q label-segments "$out/segments/$name" \
     --truth "$scenes/${name}_labels.pcd" --scene-json "$scenes/$name.json" --output "$out/segments/$name.truth.csv"
 }
-export -f segment_scene step log die
-export out scenes method seed PIPELINE_NAME FORCE PATH
-find "$scenes" -maxdepth 1 -name 'scene_*.pcd' ! -name '*_labels.pcd' | sort > "$out/scenes.txt"
-[[ -s "$out/scenes.txt" ]] || die "$scenes: no scene_NNN.pcd files (make -f Makefile.datasets synth-table2)"
-log "segmenting $(wc -l < "$out/scenes.txt") scenes ($method)"
-xargs -P "$jobs" -I{} bash -c 'segment_scene "$1"' _ {} < "$out/scenes.txt"
+export -f match_scene step log die
+export out scenes PIPELINE_NAME FORCE PATH
+xargs -P "$jobs" -I{} bash -c 'match_scene "$1"' _ {} < "$out/scenes.txt"
 
 mapfile -t seg_dirs < <(sed -e "s#.*/#$out/segments/#" -e 's#\.pcd$##' "$out/scenes.txt")
 pairs=()
