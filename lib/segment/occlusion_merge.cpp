@@ -1,0 +1,83 @@
+#include "segment/occlusion_merge.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "segment/finite_point.hpp"
+#include "segment/kinect_noise.hpp"
+#include "segment/part_union.hpp"
+
+namespace ccvfh::segment {
+
+std::vector<std::vector<int>> mergeOccludedParts(const io::Cloud& cloud, const NormalImage& ni,
+                                                 std::vector<std::vector<int>> parts,
+                                                 const LinkOptions& opt) {
+  (void)opt;
+  const int w = ni.width, h = ni.height;
+  std::vector<int> owner(cloud.size(), -1);
+  for (std::size_t k = 0; k < parts.size(); ++k)
+    for (int i : parts[k]) owner[i] = static_cast<int>(k);
+  const float max_sin = std::sin(20.0f * static_cast<float>(M_PI) / 180.0f);
+  std::map<std::pair<int, int>, int> votes;
+
+  // One scanline (a row or a column) as a list of pixel indices.
+  std::vector<int> line;
+  auto scan = [&]() {
+    // Last pixel position (in `line`) of each part seen so far on this line, most recent last.
+    std::vector<std::pair<int, int>> open;  // (part, position)
+    for (int pos = 0; pos < static_cast<int>(line.size()); ++pos) {
+      const int i = line[pos];
+      const int b = owner[i];
+      if (b < 0) continue;
+      const bool continues = pos > 0 && owner[line[pos - 1]] == b;
+      if (!continues) {
+        const auto& pb = cloud[i];
+        for (auto it = open.rbegin(); it != open.rend(); ++it) {
+          const int a = it->first;
+          if (a == b) break;
+          const auto& pa = cloud[line[it->second]];
+          const float front = std::min(pa.z, pb.z) - std::max(0.01f, 3.0f * kinectAxialSigma(pa.z));
+          bool occluded = true, any_front = false;
+          for (int g = it->second + 1; g < pos && occluded; ++g) {
+            const auto& pg = cloud[line[g]];
+            if (!finitePoint(pg)) continue;
+            if (pg.z < front) any_front = true;
+            else occluded = false;
+          }
+          if (!occluded) break;  // something at the same depth or behind separates them
+          if (!any_front) continue;
+          const int ia = line[it->second];
+          if (!ni.valid(ia) || !ni.valid(i)) continue;
+          const Eigen::Vector3f chord = pb.getVector3fMap() - pa.getVector3fMap();
+          const float len = chord.norm();
+          const float slack = max_sin * len + 3.0f * kinectAxialSigma(pa.z);
+          if (std::abs(ni.at(ia).dot(chord)) < slack && std::abs(ni.at(i).dot(chord)) < slack)
+            ++votes[{std::min(a, b), std::max(a, b)}];
+        }
+      }
+      // Track this part's latest pixel.
+      auto found = std::find_if(open.begin(), open.end(), [&](const auto& e) { return e.first == b; });
+      if (found != open.end()) open.erase(found);
+      open.emplace_back(b, pos);
+    }
+  };
+  for (int v = 0; v < h; ++v) {
+    line.clear();
+    for (int u = 0; u < w; ++u) line.push_back(v * w + u);
+    scan();
+  }
+  for (int u = 0; u < w; ++u) {
+    line.clear();
+    for (int v = 0; v < h; ++v) line.push_back(v * w + u);
+    scan();
+  }
+
+  constexpr int kMinVotes = 5;  // scanlines; one or two can be chance alignments
+  UnionFind uf(parts.size());
+  for (const auto& [pair, count] : votes)
+    if (count >= kMinVotes) uf.unite(pair.first, pair.second);
+  return joinParts(parts, uf);
+}
+
+}  // namespace ccvfh::segment

@@ -1,0 +1,39 @@
+#pragma once
+// Per-pixel surface normals of an organised cloud, for the organised path's crease, stack and
+// occlusion tests.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "io/cloud_io.hpp"
+
+namespace ccvfh::segment {
+
+// Unit normals per pixel, oriented towards the camera; valid[i] is false where no normal could be
+// estimated (NaN point, or too few finite neighbours).
+// Only a window of the frame (the box around the pixels that matter, see computeNormals) is
+// stored: a full-frame table of normals costs more in memory traffic than the whole segmentation.
+struct NormalImage {
+  int width = 0, height = 0;         // of the frame
+  int u0 = 0, v0 = 0, u1 = -1, v1 = -1;  // stored window, inclusive
+  std::vector<Eigen::Vector3f> normal;   // window-row-major
+  std::vector<char> valid_;
+  bool valid(int i) const {
+    const int u = i % width, v = i / width;
+    return u >= u0 && u <= u1 && v >= v0 && v <= v1 && valid_[(v - v0) * (u1 - u0 + 1) + (u - u0)];
+  }
+  const Eigen::Vector3f& at(int i) const {
+    return normal[(i / width - v0) * (u1 - u0 + 1) + (i % width - u0)];
+  }
+};
+
+// Normals from the average 3D gradient: the difference of the mean positions in the pixel windows
+// to the right and left (below and above) of each pixel, means taken from integral images so the
+// cost does not depend on the window (the idea of PCL's IntegralImageNormalEstimation
+// AVERAGE_3D_GRADIENT, Holzer et al. 2012; written here, not copied). Window points farther
+// than a depth-jump from the centre are not averaged in (they belong to another surface).
+// Normals are computed inside the bounding box of the `wanted` pixels grown by `margin`.
+NormalImage computeNormals(const io::Cloud& cloud, int half_window, const std::vector<char>& wanted, int margin);
+
+
+}  // namespace ccvfh::segment

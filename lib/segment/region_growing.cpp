@@ -1,0 +1,65 @@
+#include "segment/region_growing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "segment/kinect_noise.hpp"
+#include "segment/part_union.hpp"
+
+namespace ccvfh::segment {
+
+float linkTolerance(const LinkOptions& opt, float z) {
+  // 6 sigma of the axial noise: two samples of one surface differ by up to ~2 x 3 sigma.
+  return std::max(opt.cluster_tolerance, 6.0f * kinectAxialSigma(z));
+}
+
+std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::vector<char>& keep,
+                                             const NormalImage& ni, const LinkOptions& opt,
+                                             std::vector<std::pair<int, int>>* creases) {
+  const int w = ni.width, h = ni.height;
+  const float kFacesUpCos = std::cos(15.0f * static_cast<float>(M_PI) / 180.0f);
+  UnionFind uf(cloud.size());
+  auto concave = [&](int a, int b) {
+    if (!ni.valid(a) || !ni.valid(b)) return false;
+    const Eigen::Vector3f& na = ni.at(a);
+    const Eigen::Vector3f& nb = ni.at(b);
+    if (na.dot(nb) >= opt.concave_cos) return false;
+    if (std::max(na.dot(opt.support_normal), nb.dot(opt.support_normal)) < kFacesUpCos) return false;
+    const Eigen::Vector3f d = cloud[a].getVector3fMap() - cloud[b].getVector3fMap();
+    // Convexity test of Stein et al., "Object Partitioning using Local Convexity" (CVPR 2014):
+    // with normals towards the viewer, (n_a - n_b) . (x_a - x_b) > 0 for a convex edge.
+    return (na - nb).dot(d) < 0 && d.norm() < 0.15f;
+  };
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const int i = v * w + u;
+      if (!keep[i]) continue;
+      const Eigen::Vector3f p = cloud[i].getVector3fMap();
+      const float tol = linkTolerance(opt, p.z());
+      if (u + 1 < w && keep[i + 1] && (cloud[i + 1].getVector3fMap() - p).norm() < tol) {
+        const int a = v * w + std::max(0, u - opt.offset), b = v * w + std::min(w - 1, u + 1 + opt.offset);
+        if (!concave(a, b)) uf.unite(i, i + 1);
+        else if (creases) creases->emplace_back(i, i + 1);
+      }
+      if (v + 1 < h && keep[i + w] && (cloud[i + w].getVector3fMap() - p).norm() < tol) {
+        const int a = std::max(0, v - opt.offset) * w + u, b = std::min(h - 1, v + 1 + opt.offset) * w + u;
+        if (!concave(a, b)) uf.unite(i, i + w);
+        else if (creases) creases->emplace_back(i, i + w);
+      }
+    }
+  }
+  std::vector<int> slot(cloud.size(), -1);
+  std::vector<std::vector<int>> parts;
+  for (int i = 0; i < static_cast<int>(cloud.size()); ++i) {
+    if (!keep[i]) continue;
+    const int root = uf.find(i);
+    if (slot[root] < 0) {
+      slot[root] = static_cast<int>(parts.size());
+      parts.emplace_back();
+    }
+    parts[slot[root]].push_back(i);
+  }
+  return parts;
+}
+
+}  // namespace ccvfh::segment

@@ -1,0 +1,34 @@
+#pragma once
+// Region growing on the pixel grid: the parts that neighbouring pixels link into, a link being cut
+// at a depth jump or at a concave crease with an up-facing side.
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "io/cloud_io.hpp"
+#include "segment/pixel_normals.hpp"
+
+namespace ccvfh::segment {
+
+struct LinkOptions {
+  float cluster_tolerance = 0.02f;  // at 1 m; grows with Kinect noise farther away
+  float concave_cos = 0.94f;        // cos of the crease angle above which a concave link is cut
+  int offset = 4;                   // normals compared this many pixels either side of a link
+  // Only creases where one side faces up (within 15 degrees of the support normal) are cut: an
+  // object rests on another's upward face, while a concave dent in one object (a bottle's grip)
+  // runs between side faces. Zero: no support plane known, no crease is cut.
+  Eigen::Vector3f support_normal = Eigen::Vector3f::Zero();
+};
+
+// Largest distance two neighbouring pixels may be apart and still be one surface, at depth z.
+float linkTolerance(const LinkOptions& opt, float z);
+
+// Connected components of the `keep` pixels over 4-neighbour links that are neither a depth jump
+// nor a concave crease. Components in first-pixel order; indices ascending within each.
+// `creases` (optional) receives the pixel pairs whose link was cut only because of a crease.
+std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::vector<char>& keep,
+                                             const NormalImage& normals, const LinkOptions& opt,
+                                             std::vector<std::pair<int, int>>* creases = nullptr);
+
+}  // namespace ccvfh::segment

@@ -1,0 +1,165 @@
+#include "segment/standing_parts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <opencv2/imgproc.hpp>
+
+#include "segment/part_union.hpp"
+
+namespace ccvfh::segment {
+
+std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
+                                                  const std::vector<std::pair<int, int>>& creases,
+                                                  const Eigen::Vector4f& support, float standing_height,
+                                                  const NormalImage* normals) {
+  (void)creases;
+  const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
+  std::vector<int> owner(cloud.size(), -1);
+  std::vector<char> standing(parts.size(), 0);
+  std::vector<float> top(parts.size(), 0), bottom(parts.size(), 0);
+  // Table-plane coordinates for footprints.
+  const Eigen::Vector3f n = support.head<3>();
+  const Eigen::Vector3f e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    std::vector<float> height;
+    height.reserve(parts[k].size());
+    for (int i : parts[k]) {
+      owner[i] = static_cast<int>(k);
+      height.push_back(n.dot(cloud[i].getVector3fMap()) + support[3]);
+    }
+    // The lowest percentile, not the minimum: a few pixels of the carrier can bleed in at a crease end.
+    const std::size_t q = height.size() / 100;
+    std::nth_element(height.begin(), height.begin() + q, height.end());
+    standing[k] = height[q] < standing_height;
+    bottom[k] = height[q];
+    std::nth_element(height.begin(), height.end() - 1 - q, height.end());
+    top[k] = height[height.size() - 1 - q];
+  }
+  std::map<std::pair<int, int>, int> touching;
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const int a = owner[v * w + u];
+      if (a < 0) continue;
+      // Neighbours up to 3 pixels away: the sensor loses a pixel or two at every depth edge.
+      for (int d = 1; d <= 3; ++d) {
+        const int right = u + d < w ? owner[v * w + u + d] : -1;
+        if (right == a) break;
+        if (right >= 0) { ++touching[{std::min(a, right), std::max(a, right)}]; break; }
+      }
+      for (int d = 1; d <= 3; ++d) {
+        const int down = v + d < h ? owner[(v + d) * w + u] : -1;
+        if (down == a) break;
+        if (down >= 0) { ++touching[{std::min(a, down), std::max(a, down)}]; break; }
+      }
+    }
+  auto footprint = [&](const std::vector<int>& part) {
+    std::vector<cv::Point2f> pts;
+    pts.reserve(part.size());
+    for (int i : part) {
+      const Eigen::Vector3f p = cloud[i].getVector3fMap();
+      pts.emplace_back(e1.dot(p), e2.dot(p));
+    }
+    return pts;
+  };
+  UnionFind uf(parts.size());
+  const float up_cos = std::cos(15.0f * static_cast<float>(M_PI) / 180.0f);
+  auto meanDepth = [&](int k) {
+    double z = 0;
+    for (int i : parts[k]) z += cloud[i].z;
+    return static_cast<float>(z / static_cast<double>(parts[k].size()));
+  };
+  auto supports = [&](int carrier, float at) {  // up-facing pixels of `carrier` just under height `at`
+    std::size_t n_up = 0;
+    for (int i : parts[carrier]) {
+      if (!normals->valid(i) || normals->at(i).dot(n) < up_cos) continue;
+      const float hgt = n.dot(cloud[i].getVector3fMap()) + support[3];
+      n_up += hgt > at - 0.02f && hgt < at + 0.01f;
+    }
+    return n_up >= 50;
+  };
+  for (const auto& [pair, count] : touching) {
+    if (count < 5) continue;
+    if (normals && standing[pair.first] != standing[pair.second]) {
+      const int hanging = standing[pair.first] ? pair.second : pair.first;
+      const int other = hanging == pair.first ? pair.second : pair.first;
+      // A part seen behind the other may just have its bottom hidden by it: only a part level
+      // with or in front of the other can be judged unsupported.
+      if (meanDepth(hanging) <= meanDepth(other) + 0.03f && !supports(other, bottom[hanging]))
+        uf.unite(pair.first, pair.second);
+      continue;
+    }
+    if (!standing[pair.first] || !standing[pair.second]) continue;
+    const int big = parts[pair.first].size() >= parts[pair.second].size() ? pair.first : pair.second;
+    const int small = big == pair.first ? pair.second : pair.first;
+    std::vector<cv::Point2f> hull;
+    cv::convexHull(footprint(parts[big]), hull);
+    std::size_t inside = 0;
+    const auto pts = footprint(parts[small]);
+    for (const auto& p : pts) inside += cv::pointPolygonTest(hull, p, false) >= 0;
+    // Two solid objects cannot share floor space: a part standing inside another's footprint is
+    // its inside (a bowl's inner wall, a bottle's grip), not a second object.
+    // An open container's inside and outside end at the same rim (see the header for the caveat).
+    const bool same_rim = std::abs(top[pair.first] - top[pair.second]) < 0.01f && count >= 20;
+    if (inside >= 0.8 * pts.size() || same_rim) uf.unite(pair.first, pair.second);
+  }
+  return joinParts(parts, uf);
+}
+
+std::vector<std::vector<int>> splitStacks(const io::Cloud& cloud, const NormalImage& ni,
+                                          std::vector<std::vector<int>> parts, const Eigen::Vector4f& support,
+                                          std::size_t min_size) {
+  constexpr float kBin = 0.005f;            // height histogram bin
+  constexpr float kMinCarrierHeight = 0.03f;  // the carrier's top is above the removed table band
+  constexpr float kAbove = 0.02f;            // the carried object must rise this far above h
+  const float up_cos = std::cos(15.0f * static_cast<float>(M_PI) / 180.0f);
+  const Eigen::Vector3f n = support.head<3>();
+  std::vector<std::vector<int>> out;
+  std::vector<std::vector<int>> todo = std::move(parts);
+  while (!todo.empty()) {
+    std::vector<int> part = std::move(todo.back());
+    todo.pop_back();
+    std::vector<float> height(part.size());
+    for (std::size_t k = 0; k < part.size(); ++k) height[k] = n.dot(cloud[part[k]].getVector3fMap()) + support[3];
+    const float top = *std::max_element(height.begin(), height.end());
+    std::vector<int> hist(static_cast<std::size_t>(top / kBin) + 2, 0);
+    for (std::size_t k = 0; k < part.size(); ++k) {
+      const int i = part[k];
+      if (ni.valid(i) && ni.at(i).dot(n) > up_cos && height[k] > 0) ++hist[static_cast<std::size_t>(height[k] / kBin)];
+    }
+    // The part's own bottom: a carrier has some thickness above it (a piece cut from the top of
+    // a lower box is not a new carrier).
+    std::vector<float> sorted = height;
+    const std::size_t q = sorted.size() / 100;
+    std::nth_element(sorted.begin(), sorted.begin() + q, sorted.end());
+    const float base = sorted[q];
+    float split = -1;
+    for (std::size_t b = 0; b + 1 < hist.size(); ++b) {
+      const float h = (b + 1) * kBin;  // upper edge of the bin
+      if (h < std::max(kMinCarrierHeight, base + 0.015f) || hist[b] + hist[b + 1] < static_cast<int>(min_size))
+        continue;
+      // The whole up-facing patch, with its noise: extend over the bins that still hold a fair
+      // share of it.
+      std::size_t e = b + 1;
+      const int peak = std::max(hist[b], hist[b + 1]);
+      while (e + 1 < hist.size() && hist[e + 1] * 5 >= peak) ++e;
+      const float cut = (e + 1) * kBin;
+      std::size_t above = 0, below = 0;
+      for (float x : height) {
+        if (x > cut + kAbove) ++above;
+        else if (x <= cut) ++below;
+      }
+      if (above >= min_size && below >= min_size) { split = cut; break; }
+    }
+    if (split < 0) { out.push_back(std::move(part)); continue; }
+    std::vector<int> lower, upper;
+    for (std::size_t k = 0; k < part.size(); ++k) (height[k] <= split ? lower : upper).push_back(part[k]);
+    out.push_back(std::move(lower));
+    todo.push_back(std::move(upper));
+  }
+  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.front() < y.front(); });
+  return out;
+}
+
+}  // namespace ccvfh::segment

@@ -1,0 +1,40 @@
+#pragma once
+// What the support surface says about parts: which touching parts standing on it are one object,
+// and where an object carried by another must be cut from it.
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "io/cloud_io.hpp"
+#include "segment/pixel_normals.hpp"
+
+namespace ccvfh::segment {
+
+// Re-joins touching parts (within 3 pixels in the image) that both stand on the support plane
+// (their lowest percentile is below `standing_height`) when either (a) the smaller one lies, seen
+// from above, inside the convex footprint of the larger (two solid objects cannot share floor
+// space: it is the grip of a bottle), or (b) both end at the same height (within 1 cm) along a
+// boundary of at least 20 pixels: the inside and the outside of one open container end at its
+// rim. (b) is a heuristic; it wrongly joins two equally tall objects, one behind the other, that
+// touch in the image (mOSD learn6). (c) with `normals`: a part that does not stand on the table
+// and has no up-facing surface (15 degrees) of the part it touches just under its lowest points
+// is not carried by it: nothing holds it up but that part (a bottle's handle cut off at a depth
+// jump), so it is joined to it. `creases` is unused for now (kept for a crease-based rule).
+std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
+                                                  const std::vector<std::pair<int, int>>& creases,
+                                                  const Eigen::Vector4f& support, float standing_height,
+                                                  const NormalImage* normals = nullptr);
+
+// Splits an object carried by another that the crease test could not separate (faces flush, same
+// colour): if a sizeable patch of up-facing pixels (normal within 15 degrees of the support normal)
+// lies at a height h well inside the part, with enough points higher than h, the part is split into
+// what is at most h (plus noise) above the table and what is higher. h must be at least
+// `min_carrier_height` (a lower object, not the inside bottom of a bowl). Applied again to the
+// upper piece (a stack of three).
+std::vector<std::vector<int>> splitStacks(const io::Cloud& cloud, const NormalImage& normals,
+                                          std::vector<std::vector<int>> parts, const Eigen::Vector4f& support,
+                                          std::size_t min_size);
+
+}  // namespace ccvfh::segment
