@@ -1,8 +1,13 @@
 #include "evaluate/segmentation_metrics.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <numeric>
 #include <set>
+#include <sstream>
 
 #include "io/input_error.hpp"
 
@@ -32,6 +37,22 @@ nlohmann::json summary(std::size_t objects, std::size_t segments, std::size_t fo
   return j;
 }
 
+
+// Counts of `members` pooled (micro average), plus the mean of their own F1s (macro).
+nlohmann::json pooled(const std::vector<ScoredScene>& scenes, const std::vector<std::size_t>& members,
+                      const nlohmann::json& per_scene) {
+  std::size_t o = 0, sg = 0, f = 0, c = 0, with_f1 = 0;
+  double iou = 0, sum_f1 = 0;
+  for (std::size_t k : members) {
+    const auto& s = scenes[k].score;
+    o += s.objects; sg += s.segments; f += s.objects_found; c += s.correct_segments; iou += s.sum_best_iou;
+    if (!per_scene[k]["f1"].is_null()) { sum_f1 += per_scene[k]["f1"].get<double>(); ++with_f1; }
+  }
+  nlohmann::json j = summary(o, sg, f, c, iou);
+  j["scenes"] = members.size();
+  j["mean_scene_f1"] = with_f1 ? nlohmann::json(sum_f1 / static_cast<double>(with_f1)) : nlohmann::json(nullptr);
+  return j;
+}
 }  // namespace
 
 SegmentationScore scoreSegmentation(const io::LabelImage& truth, const io::LabelImage& labels,
@@ -89,15 +110,52 @@ SegmentationScore scoreSegmentation(const io::LabelImage& truth, const io::Label
   return s;
 }
 
-nlohmann::json segmentationMetricsJson(const std::vector<ScoredScene>& scenes) {
+std::optional<int> sceneNumber(const std::string& path) {
+  const std::string stem = std::filesystem::path(path).stem().string();
+  std::size_t b = stem.size();
+  while (b > 0 && std::isdigit(static_cast<unsigned char>(stem[b - 1]))) --b;
+  if (b == stem.size() || stem.size() - b > 9) return std::nullopt;
+  return std::stoi(stem.substr(b));
+}
+
+std::vector<SceneGroup> sceneGroups(const std::string& preset_or_file) {
+  // Scene numbers of each group as published with the data set (Richtsfeld et al. 2012, OSD;
+  // mOSD keeps them).
+  if (preset_or_file == "mosd-learn")
+    return {{"boxes", {{0, 16}}}, {"stacked", {{17, 24}}}, {"occluded", {{25, 32}}}, {"cylinders", {{33, 44}}}};
+  if (preset_or_file == "mosd-test")
+    return {{"boxes", {{0, 15}}},    {"stacked", {{16, 23}}}, {"occluded", {{24, 30}}},
+            {"cylinders", {{31, 42}}}, {"mixed", {{43, 54}}},  {"complex", {{55, 64}}}};
+  std::ifstream in(preset_or_file);
+  if (!in)
+    throw io::InputError(preset_or_file, "cannot be read as a groups file",
+                         "give mosd-learn, mosd-test or a file of lines 'NAME FIRST LAST'");
+  std::vector<SceneGroup> groups;
+  std::string line;
+  for (int line_no = 1; std::getline(in, line); ++line_no) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream ls(line);
+    std::string name, extra;
+    int first = 0, last = 0;
+    if (!(ls >> name)) continue;
+    if (!(ls >> first >> last) || (ls >> extra) || first > last || first < 0)
+      throw io::InputError(preset_or_file, "line " + std::to_string(line_no) + " is not 'NAME FIRST LAST'",
+                           "one group range per line, scene numbers with FIRST <= LAST");
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const SceneGroup& g) { return g.name == name; });
+    if (it == groups.end()) it = groups.insert(groups.end(), SceneGroup{name, {}});
+    it->ranges.emplace_back(first, last);
+  }
+  if (groups.empty())
+    throw io::InputError(preset_or_file, "holds no group", "give one line 'NAME FIRST LAST' per group range");
+  return groups;
+}
+
+nlohmann::json segmentationMetricsJson(const std::vector<ScoredScene>& scenes, const std::vector<SceneGroup>& groups) {
   nlohmann::json j;
   j["rule"] =
       "valid points: truth label != 0; objects: truth labels >= 20 merged by label / 10; segments: "
       "non-zero labels; IoU over valid points; found/correct at best IoU >= 0.5; overall pools the counts";
   j["scenes"] = nlohmann::json::array();
-  std::size_t o = 0, sg = 0, f = 0, c = 0;
-  double iou = 0, sum_f1 = 0;
-  std::size_t scenes_with_f1 = 0;
   for (const auto& sc : scenes) {
     const auto& s = sc.score;
     nlohmann::json e = summary(s.objects, s.segments, s.objects_found, s.correct_segments, s.sum_best_iou);
@@ -110,13 +168,26 @@ nlohmann::json segmentationMetricsJson(const std::vector<ScoredScene>& scenes) {
                               {"iou", m.iou}});
     e["truth_objects"] = nlohmann::json::array();
     for (const auto& [obj, b] : s.object_best_iou) e["truth_objects"].push_back({{"object", obj}, {"best_iou", b}});
-    if (!e["f1"].is_null()) { sum_f1 += e["f1"].get<double>(); ++scenes_with_f1; }
     j["scenes"].push_back(std::move(e));
-    o += s.objects; sg += s.segments; f += s.objects_found; c += s.correct_segments; iou += s.sum_best_iou;
   }
-  j["overall"] = summary(o, sg, f, c, iou);
-  j["overall"]["scenes"] = scenes.size();
-  j["overall"]["mean_scene_f1"] = scenes_with_f1 ? nlohmann::json(sum_f1 / scenes_with_f1) : nlohmann::json(nullptr);
+  std::vector<std::size_t> every(scenes.size());
+  std::iota(every.begin(), every.end(), 0);
+  j["overall"] = pooled(scenes, every, j["scenes"]);
+  if (groups.empty()) return j;
+  j["groups"] = nlohmann::json::array();
+  for (const auto& g : groups) {
+    std::vector<std::size_t> members;
+    for (std::size_t k = 0; k < scenes.size(); ++k) {
+      const auto number = sceneNumber(scenes[k].truth);
+      if (number && std::any_of(g.ranges.begin(), g.ranges.end(),
+                                [&](const auto& r) { return *number >= r.first && *number <= r.second; }))
+        members.push_back(k);
+    }
+    nlohmann::json e = pooled(scenes, members, j["scenes"]);
+    e["name"] = g.name;
+    e["ranges"] = g.ranges;
+    j["groups"].push_back(std::move(e));
+  }
   return j;
 }
 

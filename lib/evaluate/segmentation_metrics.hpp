@@ -45,7 +45,26 @@ struct ScoredScene {
   SegmentationScore score;
 };
 
-// {"scenes": [...], "overall": {...}, "rule": "..."}; every ratio is a number or null.
-nlohmann::json segmentationMetricsJson(const std::vector<ScoredScene>& scenes);
+// A named set of scenes, by scene number: the trailing digits of a truth file's name
+// (learn17.pcd is scene 17). Ranges are inclusive.
+struct SceneGroup {
+  std::string name;
+  std::vector<std::pair<int, int>> ranges;
+};
+
+// The scene number of a file name, when its stem ends in digits.
+std::optional<int> sceneNumber(const std::string& path);
+
+// "mosd-learn" and "mosd-test" are the mOSD groups (boxes, stacked, occluded, cylinders; the test
+// set adds mixed and complex). Anything else is a file: one range per line, "NAME FIRST LAST",
+// a name given again adds a range, '#' starts a comment. Throws io::InputError for a file that
+// cannot be read or a line that is not a range.
+std::vector<SceneGroup> sceneGroups(const std::string& preset_or_file);
+
+// {"scenes": [...], "overall": {...}, "rule": "..."}; every ratio is a number or null. With `groups`,
+// also "groups": one summary per group, as "overall" but over the scenes whose number is in its
+// ranges (in the order given; a scene may be in several groups or in none).
+nlohmann::json segmentationMetricsJson(const std::vector<ScoredScene>& scenes,
+                                       const std::vector<SceneGroup>& groups = {});
 
 }  // namespace ccvfh::evaluate

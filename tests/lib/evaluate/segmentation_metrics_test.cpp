@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "io/input_error.hpp"
+#include "support/test_support.hpp"
 
 namespace ccvfh::evaluate {
 namespace {
@@ -60,6 +61,43 @@ TEST(SegmentationMetrics, SizeMismatchNamesBothFiles) {
     EXPECT_NE(m.find("gt.pcd"), std::string::npos);
     EXPECT_NE(m.find("labels.pcd"), std::string::npos);
   }
+}
+
+TEST(SegmentationMetrics, SceneNumberIsTheDigitsEndingTheFileName) {
+  EXPECT_EQ(sceneNumber("data/mosd-learn/learn17.pcd"), 17);
+  EXPECT_EQ(sceneNumber("test055.pcd"), 55);
+  EXPECT_FALSE(sceneNumber("dir7/truth.pcd"));
+}
+
+TEST(SegmentationMetrics, GroupsPoolTheirScenesOnly) {
+  // Scene 3: one object found; scene 4: one object missed (its segment covers the table).
+  const auto found = scoreSegmentation(image({1, 21, 21}), image({0, 1, 1}));
+  const auto missed = scoreSegmentation(image({1, 21, 21}), image({1, 0, 0}));
+  const std::vector<SceneGroup> groups = {{"a", {{3, 3}}}, {"b", {{0, 2}, {4, 9}}}, {"none", {{20, 30}}}};
+  const auto j = segmentationMetricsJson({{"s3.pcd", "l", found}, {"s4.pcd", "l", missed}}, groups);
+  ASSERT_EQ(j["groups"].size(), 3u);
+  EXPECT_EQ(j["groups"][0]["name"], "a");
+  EXPECT_EQ(j["groups"][0]["scenes"], 1);
+  EXPECT_DOUBLE_EQ(j["groups"][0]["f1"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["groups"][1]["recall"].get<double>(), 0.0);
+  EXPECT_EQ(j["groups"][2]["scenes"], 0);
+  EXPECT_TRUE(j["groups"][2]["f1"].is_null());
+  EXPECT_DOUBLE_EQ(j["overall"]["recall"].get<double>(), 0.5);
+}
+
+TEST(SegmentationMetrics, GroupsFileAndPresets) {
+  test::ScratchDir dir;
+  test::writeText(dir / "g.txt", "# mine\nsmall 0 4\nbig 5 9  # rest\n\nsmall 20 21\n");
+  const auto g = sceneGroups((dir / "g.txt").string());
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_EQ(g[0].name, "small");
+  ASSERT_EQ(g[0].ranges.size(), 2u);
+  EXPECT_EQ(g[0].ranges[1], std::make_pair(20, 21));
+  EXPECT_EQ(sceneGroups("mosd-test").back().name, "complex");
+  EXPECT_EQ(sceneGroups("mosd-learn").back().ranges.front(), std::make_pair(33, 44));
+  test::writeText(dir / "bad.txt", "small 0\n");
+  EXPECT_THROW(sceneGroups((dir / "bad.txt").string()), io::InputError);
+  EXPECT_THROW(sceneGroups((dir / "absent.txt").string()), io::InputError);
 }
 
 }  // namespace

@@ -33,6 +33,7 @@ TEST(EvalSegmentationCli, ScoresASegmentedSyntheticScene) {
   ASSERT_EQ(j["scenes"].size(), 2u);
   EXPECT_EQ(j["overall"]["objects"], 6);
   EXPECT_DOUBLE_EQ(j["overall"]["f1"].get<double>(), 1.0);
+  EXPECT_FALSE(j.contains("groups"));
   const auto& m = j["scenes"][0]["matches"];
   ASSERT_EQ(m.size(), 3u);
   for (const auto& x : m) {
@@ -57,6 +58,35 @@ TEST(EvalSegmentationCli, MismatchedCountsAndSizesAreExit2) {
                                 " --output " + shellQuote((dir / "m.json").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "m.json"));
+}
+
+TEST(EvalSegmentationCli, GroupsGivePerGroupFiguresAndABadGroupsFileIsExit2) {
+  ScratchDir dir;
+  pcl::PointCloud<pcl::Label> truth, ours;
+  truth.resize(3); ours.resize(3);
+  truth.width = ours.width = 3; truth.height = ours.height = 1;
+  truth[0].label = 1; truth[1].label = truth[2].label = 21;
+  ours[0].label = 0; ours[1].label = ours[2].label = 1;
+  io::saveLabels(dir / "scene7.pcd", truth);
+  io::saveLabels(dir / "ours.pcd", ours);
+  test::writeText(dir / "groups.txt", "seven 7 7\nother 0 6\n");
+  const std::string pair = " --truth " + shellQuote((dir / "scene7.pcd").string()) + " --labels " +
+                           shellQuote((dir / "ours.pcd").string());
+  auto r = runTool("ccvfh-eval", "segmentation" + pair + " --groups " + shellQuote((dir / "groups.txt").string()) +
+                                     " --output " + shellQuote((dir / "m.json").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(test::readText(dir / "m.json"));
+  ASSERT_EQ(j["groups"].size(), 2u);
+  EXPECT_EQ(j["groups"][0]["scenes"], 1);
+  EXPECT_DOUBLE_EQ(j["groups"][0]["f1"].get<double>(), 1.0);
+  EXPECT_EQ(j["groups"][1]["scenes"], 0);
+  EXPECT_NE(r.err.find("seven"), std::string::npos) << r.err;  // the per-group line
+  test::writeText(dir / "bad.txt", "seven seven\n");
+  r = runTool("ccvfh-eval", "segmentation" + pair + " --groups " + shellQuote((dir / "bad.txt").string()) +
+                                " --output " + shellQuote((dir / "m2.json").string()));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.txt"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "m2.json"));
 }
 
 }  // namespace
