@@ -7,6 +7,7 @@
 
 #include "io/input_error.hpp"
 #include "segment/methods.hpp"
+#include "segment/pixel_grid.hpp"
 
 namespace ccvfh::segment {
 
@@ -22,6 +23,18 @@ Segmentation segmentScene(const io::Cloud& cloud, const SegmentOptions& opt) {
   if (opt.method == "organized") {
     if (cloud.isOrganized() && cloud.height > 1) {
       seg = segmentOrganized(cloud, opt);
+    } else if (const auto grid = recoverPixelGrid(cloud)) {
+      seg = segmentOrganized(grid->cloud, opt);
+      std::vector<std::vector<int>> clusters;
+      for (const auto& o : seg.objects) {
+        clusters.emplace_back();
+        for (int i : o.indices) clusters.back().push_back(grid->source[i]);
+      }
+      finaliseObjects(cloud, std::move(clusters), seg);
+      seg.warnings.insert(seg.warnings.begin(), "the cloud is not organised: its points lie on the pixel rays of a " +
+                                                    std::to_string(grid->cloud.width) + "x" +
+                                                    std::to_string(grid->cloud.height) +
+                                                    " camera, segmented on that grid");
     } else {
       seg = segmentRansacEuclidean(cloud, opt);
       seg.warnings.insert(seg.warnings.begin(),

@@ -1,7 +1,9 @@
 #include "segment/segmentation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -71,13 +73,39 @@ TEST(Segmentation, SplitsABoxStandingOnABox) {
   for (const auto& [obj, iou] : bestIou(scene, seg)) EXPECT_GT(iou, 0.7) << "object " << obj;
 }
 
-TEST(Segmentation, UnorganisedInputFallsBackToThePaperMethod) {
-  auto scene = test::defaultScene();
+// A frame stored as only its valid points, in row order (as some mOSD scenes are).
+io::Cloud validPointsOnly(const io::Cloud& cloud) {
   io::Cloud flat;
-  for (const auto& p : *scene.cloud)
+  for (const auto& p : cloud)
     if (std::isfinite(p.z)) flat.push_back(p);
   flat.width = static_cast<std::uint32_t>(flat.size());
   flat.height = 1;
+  return flat;
+}
+
+TEST(Segmentation, UnorganisedFrameIsPutBackOnItsPixelGrid) {
+  const auto scene = test::defaultScene();
+  const io::Cloud flat = validPointsOnly(*scene.cloud);
+  const Segmentation organised = segmentScene(*scene.cloud, SegmentOptions{});
+  const Segmentation seg = segmentScene(flat, SegmentOptions{});
+  EXPECT_EQ(seg.method, "organized");
+  ASSERT_FALSE(seg.warnings.empty());
+  EXPECT_NE(seg.warnings.front().find("pixel rays"), std::string::npos) << seg.warnings.front();
+  ASSERT_EQ(seg.objects.size(), organised.objects.size());
+  // The same objects, indices now into the flat cloud.
+  for (std::size_t k = 0; k < seg.objects.size(); ++k) {
+    ASSERT_EQ(seg.objects[k].indices.size(), organised.objects[k].indices.size());
+    EXPECT_TRUE(std::is_sorted(seg.objects[k].indices.begin(), seg.objects[k].indices.end()));
+    EXPECT_NEAR((seg.objects[k].centroid - organised.objects[k].centroid).norm(), 0.0f, 1e-5f);
+  }
+}
+
+TEST(Segmentation, UnorganisedInputOffThePixelRaysFallsBackToThePaperMethod) {
+  auto scene = test::defaultScene();
+  io::Cloud flat = validPointsOnly(*scene.cloud);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<float> jitter(-0.002f, 0.002f);  // a fused or resampled cloud
+  for (auto& p : flat) p.x += jitter(rng);
   const Segmentation seg = segmentScene(flat, SegmentOptions{});
   EXPECT_EQ(seg.method, "ransac-euclidean");
   ASSERT_FALSE(seg.warnings.empty());

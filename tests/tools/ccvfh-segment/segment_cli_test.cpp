@@ -115,7 +115,7 @@ TEST(SegmentCli, UnorganisedSceneWithOverlay) {
                                               shellQuote((dir / "o.png").string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(test::readText(dir / "out/segments.json"));
-  EXPECT_EQ(j["method_used"], "ransac-euclidean");
+  EXPECT_EQ(j["method_used"], "organized");  // on the pixel grid its points lie on
   ASSERT_EQ(j["objects"].size(), 3u);
   EXPECT_TRUE(j["objects"][0]["pixel_box"].is_null());
   const io::LoadedCloud obj = io::loadCloud(dir / "out/object_001.pcd");
