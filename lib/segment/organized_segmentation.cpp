@@ -38,7 +38,8 @@ Segmentation segmentOrganized(const io::Cloud& cloud, const SegmentOptions& opt)
     seg.warnings.push_back("no finite point inside the region of interest");
     return seg;
   }
-  seg.planes = removeSupport(cloud, opt, keep);
+  SupportOutline outline;
+  seg.planes = removeSupport(cloud, opt, keep, &outline);
   if (!seg.planes.empty()) seg.support = seg.planes.front();
 
   const NormalImage normals = computeNormals(cloud, opt.normal_window, keep, opt.normal_window + 1);
@@ -56,6 +57,7 @@ Segmentation segmentOrganized(const io::Cloud& cloud, const SegmentOptions& opt)
   std::vector<std::vector<int>> big;
   for (auto& p : parts)
     if (p.size() >= static_cast<std::size_t>(opt.min_cluster_size)) big.push_back(std::move(p));
+  big = partsOnSupport(cloud, std::move(big), outline);
   if (opt.merge_occluded) big = mergeOccludedParts(cloud, normals, std::move(big), lo);
   if (seg.support)
     big = splitStacks(cloud, normals, std::move(big), seg.support->coefficients,

@@ -50,7 +50,7 @@ Segmentation segmentRansacEuclidean(const io::Cloud& cloud, const SegmentOptions
   for (int k = 0; k < opt.max_planes && remaining.size() >= 3; ++k) {
     pcl::SampleConsensusModelPlane<pcl::PointXYZRGB>::Ptr model(
         new SeededPlaneModel(shared, remaining, opt.seed + static_cast<std::uint64_t>(k)));
-    pcl::RandomSampleConsensus<pcl::PointXYZRGB> ransac(model, opt.plane_distance);
+    pcl::RandomSampleConsensus<pcl::PointXYZRGB> ransac(model, opt.planeDistance("ransac-euclidean"));
     ransac.setMaxIterations(opt.plane_iterations);
     if (!ransac.computeModel()) break;
     pcl::Indices inliers;
@@ -63,7 +63,7 @@ Segmentation segmentRansacEuclidean(const io::Cloud& cloud, const SegmentOptions
     // PCL leaves the output short when the fit fails; oriented() reads four values.
     if (coeff.size() != 4) break;
     if (refined.size() != 4) refined = coeff;
-    model->selectWithinDistance(refined, opt.plane_distance, inliers);
+    model->selectWithinDistance(refined, opt.planeDistance("ransac-euclidean"), inliers);
     if (inliers.size() < static_cast<std::size_t>(opt.min_plane_inliers)) break;
     seg.planes.push_back({oriented(refined), inliers.size()});
     std::vector<char> is_in(cloud.size(), 0);
@@ -79,7 +79,7 @@ Segmentation segmentRansacEuclidean(const io::Cloud& cloud, const SegmentOptions
     const Eigen::Vector4f c = seg.support->coefficients;
     pcl::Indices above;
     for (int i : remaining)
-      if (c.head<3>().dot(cloud[i].getVector3fMap()) + c[3] > opt.min_height) above.push_back(i);
+      if (c.head<3>().dot(cloud[i].getVector3fMap()) + c[3] > opt.minHeight("ransac-euclidean")) above.push_back(i);
     remaining.swap(above);
   }
   if (remaining.empty()) return seg;

@@ -18,12 +18,12 @@ void SegmentOptions::check() const {
   for (int i = 0; i < 3; ++i)
     require(std::isfinite(roi_min[i]) && std::isfinite(roi_max[i]) && roi_min[i] < roi_max[i],
             "--roi-min must be below --roi-max on every axis (finite metres)");
-  require(std::isfinite(plane_distance) && plane_distance > 0, "--plane-distance must be > 0");
+  require(!plane_distance || (std::isfinite(*plane_distance) && *plane_distance > 0), "--plane-distance must be > 0");
   require(std::isfinite(plane_noise_sigmas) && plane_noise_sigmas >= 0, "--plane-noise-sigmas must be >= 0");
   require(plane_iterations >= 1, "--plane-iterations must be >= 1");
   require(max_planes >= 0, "--max-planes must be >= 0");
   require(min_plane_inliers >= 3, "--min-plane-inliers must be >= 3");
-  require(std::isfinite(min_height) && min_height >= 0, "--min-height must be >= 0");
+  require(!min_height || (std::isfinite(*min_height) && *min_height >= 0), "--min-height must be >= 0");
   require(std::isfinite(cluster_tolerance) && cluster_tolerance > 0, "--cluster-tolerance must be > 0");
   require(min_cluster_size >= 1, "--min-cluster-size must be >= 1");
   require(max_cluster_size >= min_cluster_size, "--max-cluster-size must be >= --min-cluster-size");
@@ -32,16 +32,25 @@ void SegmentOptions::check() const {
   require(normal_window >= 1 && normal_window <= 20, "--normal-window must be in [1, 20] pixels");
 }
 
-nlohmann::json SegmentOptions::toJson() const {
+float SegmentOptions::planeDistance(const std::string& method_run) const {
+  return plane_distance.value_or(method_run == "organized" ? 0.008f : 0.02f);
+}
+
+float SegmentOptions::minHeight(const std::string& method_run) const {
+  return min_height.value_or(method_run == "organized" ? 0.008f : 0.01f);
+}
+
+nlohmann::json SegmentOptions::toJson(const std::string& method_run) const {
   return {{"method", method},
           {"roi_min", {shortestDouble(roi_min[0]), shortestDouble(roi_min[1]), shortestDouble(roi_min[2])}},
           {"roi_max", {shortestDouble(roi_max[0]), shortestDouble(roi_max[1]), shortestDouble(roi_max[2])}},
-          {"plane_distance", shortestDouble(plane_distance)},
+          {"plane_distance", shortestDouble(planeDistance(method_run))},
           {"plane_noise_sigmas", shortestDouble(plane_noise_sigmas)},
           {"plane_iterations", plane_iterations},
           {"max_planes", max_planes},
           {"min_plane_inliers", min_plane_inliers},
-          {"min_height", shortestDouble(min_height)},
+          {"min_height", shortestDouble(minHeight(method_run))},
+          {"within_support", within_support},
           {"cluster_tolerance", shortestDouble(cluster_tolerance)},
           {"min_cluster_size", min_cluster_size},
           {"max_cluster_size", max_cluster_size},

@@ -3,6 +3,7 @@
 // 2 m from the camera). The tool fills this from its command line; segments.json records it.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -21,14 +22,22 @@ struct SegmentOptions {
 
   // Plane removal. In "organized" the inlier band grows with depth like Kinect noise (see
   // kinect_noise.hpp): max(plane_distance, plane_noise_sigmas * sigma_z(z)).
-  float plane_distance = 0.02f;       // metres (the tutorial's 2 cm)
+  // Unset: the method's own, planeDistance(). ransac-euclidean: the tutorial's 2 cm. organized: 8 mm,
+  // the 99th percentile of a Kinect tabletop's own residuals at tabletop range (5 to 9 mm on the mOSD
+  // scenes), so that a book or a DVD case 1 to 2 cm high keeps its top instead of going with the table.
+  std::optional<float> plane_distance;  // metres
   float plane_noise_sigmas = 3.0f;    // organized only
   int plane_iterations = 200;
   int max_planes = 1;
   int min_plane_inliers = 5000;       // smaller planes are not support planes
 
   // What counts as "above the support plane": farther than this from it, towards the camera.
-  float min_height = 0.01f;
+  // Unset: minHeight(), organized 8 mm (as its band), ransac-euclidean 1 cm.
+  std::optional<float> min_height;
+  // organized only: and within the support's outline seen from above (the convex hull of its
+  // inliers): a shelf, a sill or a chair beside the table is not on it. Where the support is the
+  // floor, everything on it is inside; limit the working area with the ROI instead.
+  bool within_support = true;
 
   // Clustering.
   float cluster_tolerance = 0.02f;  // metres between neighbours; organized: scaled by depth noise
@@ -44,10 +53,14 @@ struct SegmentOptions {
 
   std::uint64_t seed = 0;
 
+  // The value in force for `method_run` (the method that runs, after any fallback).
+  float planeDistance(const std::string& method_run) const;
+  float minHeight(const std::string& method_run) const;
+
   // Throws io::InputError naming the option ("--cluster-tolerance must be > 0").
   void check() const;
-  // Every field, for segments.json "parameters".
-  nlohmann::json toJson() const;
+  // Every field, for segments.json "parameters", with the values in force for `method_run`.
+  nlohmann::json toJson(const std::string& method_run) const;
 };
 
 }  // namespace ccvfh::segment

@@ -90,7 +90,7 @@ nlohmann::json segmentsJson(const SceneInput& input, const SegmentOptions& opt, 
   }
   j["method"] = opt.method;
   j["method_used"] = seg.method;
-  j["parameters"] = opt.toJson();
+  j["parameters"] = opt.toJson(seg.method);
   j["plane"] = seg.support ? planeJson(*seg.support) : nlohmann::json(nullptr);
   j["planes"] = nlohmann::json::array();
   for (const auto& p : seg.planes) j["planes"].push_back(planeJson(p));

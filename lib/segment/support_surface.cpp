@@ -2,26 +2,106 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include <opencv2/imgproc.hpp>
+
+#include "segment/kinect_noise.hpp"
+#include "segment/part_union.hpp"
 #include "segment/plane_fit.hpp"
 
 namespace ccvfh::segment {
 namespace {
 
 constexpr int kPlaneGridStep = 4;  // plane candidates: every 4th pixel in each direction
+// An object standing at the table's edge is seen from above inside the table's outline, up to the
+// noise on both: what stands more than this outside it stands on something else.
+constexpr float kSupportMargin = 0.02f;
+constexpr float kOutlineBand = 0.02f;
 
 float heightAbove(const Eigen::Vector4f& c, const pcl::PointXYZRGB& p) {
   return c[0] * p.x + c[1] * p.y + c[2] * p.z + c[3];
 }
 
+// The table's extent in its own plane: the convex hull of the support plane's connected inlier
+// regions on the pixel grid that are large enough to be a support themselves (`min_region`
+// pixels, or the largest region). Objects split the visible table into pieces, and the projector's
+// shadow beside each object cuts them apart, so every sizeable piece counts; a narrow sill or a
+// shelf edge at the same height is a smaller region and stays out.
+std::vector<Eigen::Vector2f> supportHull(const io::Cloud& cloud, const std::vector<char>& inlier, float tolerance,
+                                         int min_region, const Eigen::Vector3f& e1, const Eigen::Vector3f& e2) {
+  const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
+  UnionFind uf(cloud.size());
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const int i = v * w + u;
+      if (!inlier[i]) continue;
+      const Eigen::Vector3f p = cloud[i].getVector3fMap();
+      const float tol = std::max(tolerance, 6.0f * kinectAxialSigma(p.z()));
+      if (u + 1 < w && inlier[i + 1] && (cloud[i + 1].getVector3fMap() - p).norm() < tol) uf.unite(i, i + 1);
+      if (v + 1 < h && inlier[i + w] && (cloud[i + w].getVector3fMap() - p).norm() < tol) uf.unite(i, i + w);
+    }
+  std::vector<int> size(cloud.size(), 0);
+  int largest = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (inlier[i]) largest = std::max(largest, ++size[uf.find(static_cast<int>(i))]);
+  const int floor = std::min(largest, min_region);
+  std::vector<cv::Point2f> pts;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (inlier[i] && size[uf.find(static_cast<int>(i))] >= floor) {
+      const Eigen::Vector3f p = cloud[i].getVector3fMap();
+      pts.emplace_back(e1.dot(p), e2.dot(p));
+    }
+  std::vector<cv::Point2f> hull;
+  if (pts.size() >= 3) cv::convexHull(pts, hull, /*clockwise=*/false);
+  std::vector<Eigen::Vector2f> out;
+  for (const auto& q : hull) out.emplace_back(q.x, q.y);
+  double area2 = 0;  // the orientation insideBy relies on, whatever convexHull's axes convention
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const auto& a = out[k];
+    const auto& b = out[(k + 1) % out.size()];
+    area2 += static_cast<double>(a.x()) * b.y() - static_cast<double>(b.x()) * a.y();
+  }
+  if (area2 < 0) std::reverse(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace
 
-std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptions& opt, std::vector<char>& keep) {
+float SupportOutline::insideBy(const Eigen::Vector3f& p) const {
+  if (hull.size() < 3) return std::numeric_limits<float>::infinity();
+  const Eigen::Vector2f q(e1.dot(p), e2.dot(p));
+  float d = std::numeric_limits<float>::infinity();
+  for (std::size_t k = 0; k < hull.size(); ++k) {
+    const Eigen::Vector2f a = hull[k], b = hull[(k + 1) % hull.size()];
+    const Eigen::Vector2f e = b - a;
+    const float len = e.norm();
+    if (len <= 0) continue;
+    d = std::min(d, (e.x() * (q.y() - a.y()) - e.y() * (q.x() - a.x())) / len);
+  }
+  return d;
+}
+
+std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
+                                             const SupportOutline& outline) {
+  if (outline.hull.size() < 3) return parts;
+  std::vector<std::vector<int>> out;
+  for (auto& part : parts) {
+    std::size_t inside = 0;
+    for (int i : part) inside += outline.insideBy(cloud[i].getVector3fMap()) >= -kSupportMargin;
+    if (inside * 10 >= part.size()) out.push_back(std::move(part));
+  }
+  return out;
+}
+
+std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptions& opt, std::vector<char>& keep,
+                                      SupportOutline* outline) {
   const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
   const std::size_t n = cloud.size();
   std::vector<PlaneModel> planes;
+  std::vector<char> support_inlier(outline && opt.within_support ? n : 0, 0);
   PlaneFitOptions po;
-  po.distance = opt.plane_distance;
+  po.distance = opt.planeDistance("organized");
   po.noise_sigmas = opt.plane_noise_sigmas;
   po.iterations = opt.plane_iterations;
   po.min_inliers = static_cast<std::size_t>(
@@ -38,7 +118,11 @@ std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptio
     std::size_t inliers = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (!keep[i]) continue;
-      if (std::abs(heightAbove(*plane, cloud[i])) <= planeBand(po, cloud[i].z)) {
+      const float dist = std::abs(heightAbove(*plane, cloud[i]));
+      // The outline is traced in a wider band: a table's own residuals are speckled at the
+      // removal band's edge, and its outline must not fall apart with them.
+      if (k == 0 && !support_inlier.empty()) support_inlier[i] = dist <= std::max(kOutlineBand, planeBand(po, cloud[i].z));
+      if (dist <= planeBand(po, cloud[i].z)) {
         keep[i] = 0;
         ++inliers;
       }
@@ -49,7 +133,13 @@ std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptio
   if (!planes.empty()) {
     const Eigen::Vector4f c = planes.front().coefficients;
     for (std::size_t i = 0; i < n; ++i)
-      if (keep[i] && heightAbove(c, cloud[i]) <= opt.min_height) keep[i] = 0;
+      if (keep[i] && heightAbove(c, cloud[i]) <= opt.minHeight("organized")) keep[i] = 0;
+    if (outline && opt.within_support) {
+      outline->e1 = c.head<3>().unitOrthogonal();
+      outline->e2 = c.head<3>().cross(outline->e1);
+      outline->hull = supportHull(cloud, support_inlier, opt.cluster_tolerance, opt.min_plane_inliers, outline->e1,
+                                  outline->e2);
+    }
   }
   return planes;
 }

@@ -3,15 +3,33 @@
 // left as candidates for objects once they are gone.
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "io/cloud_io.hpp"
 #include "segment/segmentation.hpp"
 
 namespace ccvfh::segment {
 
+// The support's outline seen from above: a convex polygon in plane coordinates (e1, e2).
+struct SupportOutline {
+  Eigen::Vector3f e1 = Eigen::Vector3f::UnitX(), e2 = Eigen::Vector3f::UnitY();
+  std::vector<Eigen::Vector2f> hull;  // counter-clockwise; fewer than 3 vertices: unknown
+  // Signed distance (m) of p's projection from the outline, positive inside; +inf when unknown.
+  float insideBy(const Eigen::Vector3f& p) const;
+};
+
 // Fits up to opt.max_planes planes by RANSAC on a 1/16 pixel-grid subsample with a depth-dependent
 // inlier band (plane_fit.hpp), clears every full-resolution inlier from `keep`, and then every
-// pixel not more than opt.min_height above the first (the support). Returns the planes removed,
-// support first; empty when none reached opt.min_plane_inliers.
-std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptions& opt, std::vector<char>& keep);
+// pixel not more than opt.minHeight() above the first (the support). Returns the planes removed,
+// support first; empty when none reached opt.min_plane_inliers. With opt.within_support, `outline`
+// receives the support's outline: the convex hull of its sizeable connected inlier regions.
+std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptions& opt, std::vector<char>& keep,
+                                      SupportOutline* outline = nullptr);
+
+// The parts that stand on the support: at least a tenth of their points lie, seen from above, within
+// its outline (plus 2 cm). Not all: a book or a box may reach beyond the visible table, or cover
+// it up to the image border. A part wholly outside stands on something else (a sill, a shelf).
+std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
+                                             const SupportOutline& outline);
 
 }  // namespace ccvfh::segment

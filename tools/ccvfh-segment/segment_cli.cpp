@@ -11,8 +11,9 @@ void addSegmentOptions(CLI::App& app, segment::SegmentOptions& o) {
       ->expected(3)->capture_default_str();
   app.add_option("--roi-max", o.roi_max, "region of interest, upper corner X Y Z")
       ->expected(3)->capture_default_str();
-  app.add_option("--plane-distance", o.plane_distance, "plane inlier band, metres (organized: minimum)")
-      ->capture_default_str();
+  app.add_option_function<float>(
+      "--plane-distance", [&o](const float& v) { o.plane_distance = v; },
+      "plane inlier band, metres (organized: minimum; default 0.008 organized, 0.02 ransac-euclidean)");
   app.add_option("--plane-noise-sigmas", o.plane_noise_sigmas,
                  "organized: band = max(--plane-distance, this x Kinect depth noise at the point's depth)")
       ->capture_default_str();
@@ -21,7 +22,11 @@ void addSegmentOptions(CLI::App& app, segment::SegmentOptions& o) {
       ->capture_default_str();
   app.add_option("--min-plane-inliers", o.min_plane_inliers, "smaller planes are not removed")
       ->capture_default_str();
-  app.add_option("--min-height", o.min_height, "keep only points this far above the support plane, metres")
+  app.add_option_function<float>(
+      "--min-height", [&o](const float& v) { o.min_height = v; },
+      "keep only points this far above the support plane, metres (default 0.008 organized, 0.01 ransac-euclidean)");
+  app.add_option("--within-support", o.within_support,
+                 "organized: keep only what stands within the support plane's outline (true/false)")
       ->capture_default_str();
   app.add_option("--cluster-tolerance", o.cluster_tolerance,
                  "neighbour distance, metres (organized: grows with depth noise beyond it)")
