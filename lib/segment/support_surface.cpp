@@ -24,32 +24,38 @@ float heightAbove(const Eigen::Vector4f& c, const pcl::PointXYZRGB& p) {
 }
 
 // The table's extent in its own plane: the convex hull of the support plane's connected inlier
-// regions on the pixel grid that are large enough to be a support themselves (`min_region`
-// pixels, or the largest region). Objects split the visible table into pieces, and the projector's
+// regions that are large enough to be a support themselves (`min_region` full-resolution pixels,
+// or the largest region). Objects split the visible table into pieces, and the projector's
 // shadow beside each object cuts them apart, so every sizeable piece counts; a narrow sill or a
-// shelf edge at the same height is a smaller region and stays out.
+// shelf edge at the same height is a smaller region and stays out. Traced on every kPlaneGridStep-th
+// pixel (the outline needs no finer grid, and the full one costs as much as the segmentation).
 std::vector<Eigen::Vector2f> supportHull(const io::Cloud& cloud, const std::vector<char>& inlier, float tolerance,
                                          int min_region, const Eigen::Vector3f& e1, const Eigen::Vector3f& e2) {
+  constexpr int s = kPlaneGridStep;
   const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
-  UnionFind uf(cloud.size());
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      const int i = v * w + u;
+  const int gw = (w + s - 1) / s, gh = (h + s - 1) / s;
+  auto pixel = [&](int gu, int gv) { return gv * s * w + gu * s; };
+  UnionFind uf(static_cast<std::size_t>(gw) * gh);
+  for (int gv = 0; gv < gh; ++gv)
+    for (int gu = 0; gu < gw; ++gu) {
+      const int i = pixel(gu, gv);
       if (!inlier[i]) continue;
       const Eigen::Vector3f p = cloud[i].getVector3fMap();
-      const float tol = std::max(tolerance, 6.0f * kinectAxialSigma(p.z()));
-      if (u + 1 < w && inlier[i + 1] && (cloud[i + 1].getVector3fMap() - p).norm() < tol) uf.unite(i, i + 1);
-      if (v + 1 < h && inlier[i + w] && (cloud[i + w].getVector3fMap() - p).norm() < tol) uf.unite(i, i + w);
+      const float tol = s * std::max(tolerance, 6.0f * kinectAxialSigma(p.z()));
+      if (gu + 1 < gw && inlier[pixel(gu + 1, gv)] && (cloud[pixel(gu + 1, gv)].getVector3fMap() - p).norm() < tol)
+        uf.unite(gv * gw + gu, gv * gw + gu + 1);
+      if (gv + 1 < gh && inlier[pixel(gu, gv + 1)] && (cloud[pixel(gu, gv + 1)].getVector3fMap() - p).norm() < tol)
+        uf.unite(gv * gw + gu, (gv + 1) * gw + gu);
     }
-  std::vector<int> size(cloud.size(), 0);
+  std::vector<int> size(static_cast<std::size_t>(gw) * gh, 0);
   int largest = 0;
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (inlier[i]) largest = std::max(largest, ++size[uf.find(static_cast<int>(i))]);
-  const int floor = std::min(largest, min_region);
+  for (int g = 0; g < gw * gh; ++g)
+    if (inlier[pixel(g % gw, g / gw)]) largest = std::max(largest, ++size[uf.find(g)]);
+  const int floor = std::min(largest, min_region / (s * s));
   std::vector<cv::Point2f> pts;
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (inlier[i] && size[uf.find(static_cast<int>(i))] >= floor) {
-      const Eigen::Vector3f p = cloud[i].getVector3fMap();
+  for (int g = 0; g < gw * gh; ++g)
+    if (inlier[pixel(g % gw, g / gw)] && size[uf.find(g)] >= floor) {
+      const Eigen::Vector3f p = cloud[pixel(g % gw, g / gw)].getVector3fMap();
       pts.emplace_back(e1.dot(p), e2.dot(p));
     }
   std::vector<cv::Point2f> hull;
@@ -87,9 +93,11 @@ std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector
   if (outline.hull.size() < 3) return parts;
   std::vector<std::vector<int>> out;
   for (auto& part : parts) {
-    std::size_t inside = 0;
-    for (int i : part) inside += outline.insideBy(cloud[i].getVector3fMap()) >= -kSupportMargin;
-    if (inside * 10 >= part.size()) out.push_back(std::move(part));
+    // Every 4th point says as much as all of them.
+    std::size_t inside = 0, tested = 0;
+    for (std::size_t k = 0; k < part.size(); k += 4, ++tested)
+      inside += outline.insideBy(cloud[part[k]].getVector3fMap()) >= -kSupportMargin;
+    if (inside * 10 >= tested) out.push_back(std::move(part));
   }
   return out;
 }
