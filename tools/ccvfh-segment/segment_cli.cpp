@@ -8,9 +8,9 @@ void addSegmentOptions(CLI::App& app, segment::SegmentOptions& o) {
                  "(the paper's ROI + RANSAC plane + Euclidean clustering on stock PCL)")
       ->capture_default_str();
   app.add_option("--roi-min", o.roi_min, "region of interest, lower corner X Y Z (metres, z = depth)")
-      ->expected(3)->capture_default_str();
+      ->capture_default_str();
   app.add_option("--roi-max", o.roi_max, "region of interest, upper corner X Y Z")
-      ->expected(3)->capture_default_str();
+      ->capture_default_str();
   app.add_option_function<float>(
       "--plane-distance", [&o](const float& v) { o.plane_distance = v; },
       "plane inlier band, metres (organized: minimum; default 0.008 organized, 0.02 ransac-euclidean)");

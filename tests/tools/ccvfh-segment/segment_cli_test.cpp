@@ -101,6 +101,28 @@ TEST(SegmentCli, BadOptionIsExit2) {
   EXPECT_NE(r.err.find("--cluster-tolerance"), std::string::npos);
 }
 
+TEST(SegmentCli, RegionOfInterestTakesThreeNumbersAndLimitsTheObjects) {
+  ScratchDir dir;
+  io::saveCloud(dir / "scene.pcd", *test::defaultScene().cloud);
+  // The default scene's nearest object (the cylinder, 0.75 m along the table) is kept, the others
+  // are farther than 1.15 m from the camera.
+  auto r = runTool("ccvfh-segment", shellQuote((dir / "scene.pcd").string()) + " --roi-min -3 -3 0.3 --roi-max 3 3 1.15" +
+                                        " --plane-distance 0.01 --min-height 0.005 --output " +
+                                        shellQuote((dir / "out").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(test::readText(dir / "out/segments.json"));
+  EXPECT_EQ(j["parameters"]["roi_max"], nlohmann::json({3, 3, 1.15}));
+  EXPECT_DOUBLE_EQ(j["parameters"]["plane_distance"].get<double>(), 0.01);
+  EXPECT_DOUBLE_EQ(j["parameters"]["min_height"].get<double>(), 0.005);
+  EXPECT_LT(j["objects"].size(), 3u);
+  for (const auto& o : j["objects"]) EXPECT_LE(o["bbox_max"][2].get<double>(), 1.15);
+  r = runTool("ccvfh-segment", shellQuote((dir / "scene.pcd").string()) + " --output " +
+                                   shellQuote((dir / "out2").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto d = nlohmann::json::parse(test::readText(dir / "out2/segments.json"));
+  EXPECT_DOUBLE_EQ(d["parameters"]["plane_distance"].get<double>(), 0.008);  // the organised default
+}
+
 TEST(SegmentCli, UnorganisedSceneWithOverlay) {
   ScratchDir dir;
   const auto scene = test::defaultScene();
