@@ -59,7 +59,14 @@ std::vector<Eigen::Vector2f> supportHull(const io::Cloud& cloud, const std::vect
       pts.emplace_back(e1.dot(p), e2.dot(p));
     }
   std::vector<cv::Point2f> hull;
-  if (pts.size() >= 3) cv::convexHull(pts, hull, /*clockwise=*/false);
+  if (pts.size() >= 3) {
+    cv::convexHull(pts, hull, /*clockwise=*/false);
+    // A few vertices do: within 5 mm of the hull is far inside the 2 cm margin, and every point
+    // of every part is tested against every edge.
+    std::vector<cv::Point2f> simple;
+    cv::approxPolyDP(hull, simple, 0.005, /*closed=*/true);
+    if (simple.size() >= 3) hull = std::move(simple);
+  }
   std::vector<Eigen::Vector2f> out;
   for (const auto& q : hull) out.emplace_back(q.x, q.y);
   double area2 = 0;  // the orientation insideBy relies on, whatever convexHull's axes convention
@@ -126,11 +133,11 @@ std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptio
     std::size_t inliers = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (!keep[i]) continue;
-      const float dist = std::abs(heightAbove(*plane, cloud[i]));
+      const float dist = std::abs(heightAbove(*plane, cloud[i])), band = planeBand(po, cloud[i].z);
       // The outline is traced in a wider band: a table's own residuals are speckled at the
       // removal band's edge, and its outline must not fall apart with them.
-      if (k == 0 && !support_inlier.empty()) support_inlier[i] = dist <= std::max(kOutlineBand, planeBand(po, cloud[i].z));
-      if (dist <= planeBand(po, cloud[i].z)) {
+      if (k == 0 && !support_inlier.empty()) support_inlier[i] = dist <= std::max(kOutlineBand, band);
+      if (dist <= band) {
         keep[i] = 0;
         ++inliers;
       }
