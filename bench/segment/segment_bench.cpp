@@ -1,7 +1,8 @@
 // Segmentation speed: the PCL tutorial pipeline ("Euclidean Cluster Extraction" tutorial at full
 // resolution: SACSegmentation RANSAC plane, 100 iterations, 2 cm; ExtractIndices; KdTree +
 // EuclideanClusterExtraction 2 cm, min 100) against ccvfh-segment's default, in one process on the
-// same real Kinect frames, one thread, PCD decoding excluded. Prints per-frame medians and ratio.
+// same real Kinect frames, one thread, PCD decoding excluded. Prints per-frame medians and ratio,
+// and the default against the former thresholds (2 cm band, no support outline).
 // Usage: bench_segment [DATA_DIR] [--frames N]   (DATA_DIR defaults to ../shared/data/real)
 #include <algorithm>
 #include <chrono>
@@ -82,8 +83,14 @@ int main(int argc, char** argv) {
   files.push_back(dir / "pcl/milk_cartoon_all_small_clorox.pcd");
   files.push_back(dir / "pcl/frame_20121214T142255.814212.pcd");
   files.push_back(dir / "pcl/frame_20121214T142256.068683.pcd");
-  std::vector<double> ours_ms, tutorial_ms;
+  std::vector<double> ours_ms, former_ms, tutorial_ms;
   const ccvfh::segment::SegmentOptions opt;  // the default method and thresholds
+  // The thresholds before issue 15 (2 cm band, no support outline): what the narrower band and the
+  // outline cost, measured in the same run as the rest.
+  ccvfh::segment::SegmentOptions former;
+  former.plane_distance = 0.02f;
+  former.min_height = 0.01f;
+  former.within_support = false;
   for (const auto& f : files) {
     if (ours_ms.size() >= max_frames) break;
     if (!std::filesystem::exists(f)) continue;
@@ -94,8 +101,11 @@ int main(int argc, char** argv) {
     auto t1 = Clock::now();
     const std::size_t tut = tutorialPipeline(lc.cloud);
     auto t2 = Clock::now();
+    ccvfh::segment::segmentScene(*lc.cloud, former);
+    auto t3 = Clock::now();
     ours_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     tutorial_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+    former_ms.push_back(std::chrono::duration<double, std::milli>(t3 - t2).count());
     std::printf("%-40s ours %7.1f ms (%zu objects)   tutorial %7.1f ms (%zu clusters)\n",
                 f.filename().c_str(), ours_ms.back(), seg.objects.size(), tutorial_ms.back(), tut);
   }
@@ -108,5 +118,8 @@ int main(int argc, char** argv) {
   std::printf("\n%zu frames, one thread, PCD decoding excluded\n", ours_ms.size());
   std::printf("median per frame: ccvfh-segment default %.1f ms, PCL tutorial pipeline %.1f ms, ratio %.1fx\n", o, t,
               t / o);
+  const double fm = median(former_ms);
+  std::printf("median per frame: ccvfh-segment with the former 2 cm band and no outline %.1f ms (default / former %.2f)\n",
+              fm, o / fm);
   return 0;
 }
