@@ -16,7 +16,7 @@ using test::shellQuote;
 
 int runScenesTable(const ScratchDir& dir, const fs::path& frames, const fs::path& mat) {
   const std::string cmd = "BIN=" + shellQuote(CCVFH_TOOL_DIR) + " TRAIN_ARGS='--folds 2' JOBS=2 CV_BLOCK=2 " +
-                          "TRAIN_FRAMES=36-40 TEST_FRAMES=41-44 " +
+                          "TRAIN_FRAMES=31-34 TEST_FRAMES=35-40 " +
                           shellQuote(std::string(CCVFH_SOURCE_DIR) + "/scripts/scenes-table.sh") + " " +
                           shellQuote(frames.string()) + " " + shellQuote(mat.string()) + " " +
                           shellQuote((dir / "out").string()) + " >" + shellQuote((dir / "log").string()) + " 2>&1";
@@ -28,12 +28,12 @@ TEST(ScenesTable, RunsOnRealWashingtonScenesFrames) {
   CCVFH_REQUIRE_REAL_DATA(mat, "wrgbd-scenes/table_1.mat");
   CCVFH_REQUIRE_REAL_DATA(real_frames, "wrgbd-scenes/table_1");
   ScratchDir dir;
-  // Eight frames in which bowl, cap, cereal box and soda can are each found in every frame (frame
-  // 41 is left out: its one coffee mug would be a class too small to train on), in a folder whose
-  // name has a space.
+  // Eight frames: the four training frames each show bowl, caps, cereal box, flashlight and soda can,
+  // so every fold of the cross-validation has each class at least twice (frames 37-38 are left out:
+  // their coffee mug would be a class too small to train on). The folder's name has a space.
   const fs::path frames = dir / "my frames";
   fs::create_directories(frames);
-  for (int n : {36, 37, 38, 39, 40, 42, 43, 44})
+  for (int n : {31, 32, 33, 34, 35, 36, 39, 40})
     for (const char* suffix : {".png", "_depth.png"}) {
       const std::string name = "table_1_" + std::to_string(n) + suffix;
       fs::copy_file(real_frames / name, frames / name);
@@ -49,12 +49,12 @@ TEST(ScenesTable, RunsOnRealWashingtonScenesFrames) {
   const std::string table = test::readText(dir / "out" / "comparison" / "comparison.md");
   EXPECT_NE(table.find("vs. all"), std::string::npos) << table;
   const auto det = nlohmann::json::parse(test::readText(dir / "out" / "detection.json"));
-  EXPECT_EQ(det["frames"], 3);
+  EXPECT_EQ(det["frames"], 4);
   EXPECT_GT(det["overall"]["labelled"].get<int>(), 0);
   EXPECT_GE(det["overall"]["recall"].get<double>(), 0.0);
   EXPECT_LE(det["overall"]["recall"].get<double>(), 1.0);
   EXPECT_TRUE(det["categories"].contains("cereal_box"));
-  EXPECT_TRUE(fs::exists(dir / "out" / "overlay-frame43.png"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "overlay-frame39.png"));
   // Resumable: a second run redoes nothing.
   ASSERT_EQ(runScenesTable(dir, frames, mat), 0) << test::readText(dir / "log");
   EXPECT_EQ(test::readText(dir / "log").find("run  "), std::string::npos) << test::readText(dir / "log");
