@@ -35,6 +35,12 @@ struct Bound {
 class LinkedLibraries : public ::testing::TestWithParam<Bound> {};
 
 TEST_P(LinkedLibraries, NoGdalAndNoMoreLibrariesThanTheBound) {
+#if defined(__SANITIZE_ADDRESS__)
+  // Debian's GCC passes --as-needed to the linker only without -fsanitize (`gcc -dumpspecs`:
+  // %{!fsanitize=*:--as-needed}), so a sanitizer build keeps every PCL, VTK and Qt library that the
+  // link line names (160 and more). The bounds are for the release build that users run.
+  GTEST_SKIP() << "sanitizer build: Debian's GCC links without --as-needed under -fsanitize; the bounds are for release builds";
+#endif
   const Bound b = GetParam();
   const std::string ldd = lddOf(b.tool);
   ASSERT_NE(ldd.find("libc.so"), std::string::npos) << ldd;  // ldd did run on a dynamic executable
