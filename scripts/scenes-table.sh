@@ -49,12 +49,10 @@ log "$nframes frames; training frames $train_range (${#train_frames[@]}), test f
 # One ccvfh-segment call for every frame (segments/<frame file stem>/ each), then each frame's
 # segments matched to its boxes, $jobs at a time.
 mapfile -t pngs < <(cut -d' ' -f2- "$out/frames.txt")
-cam=()
-[[ -n "${CAMERA:-}" ]] && cam=(--camera "$CAMERA")
 seg_out="$out/segments/all"  # a single scene is written into the folder itself: give it its name
 (( nframes > 1 )) || seg_out="$out/segments/all/$(basename "${pngs[0]}" .png)"
 step "segment $nframes frames" "$seg_out" ccvfh-segment -q "${pngs[@]}" --jobs "$jobs" --method "$method" \
-  --seed "$seed" "${cam[@]}" ${SEGMENT_ARGS:-} --output "$seg_out"
+  --seed "$seed" "${camera_args[@]}" ${SEGMENT_ARGS:-} --output "$seg_out"
 match_frame() {
   local n=$1 png=$2 dir
   dir="$out/segments/all/$(basename "$png" .png)"

@@ -52,10 +52,6 @@ bool hostIsLittleEndian() {
   return first == 1;
 }
 
-// Larger than any depth camera; a header that claims more is damaged, and decoding it would try
-// to allocate gigabytes.
-constexpr png_uint_32 kMaxSide = 16384;
-
 // Returns an empty string on success, else libpng's or our own message. Kept free of objects with
 // destructors between setjmp and the jumps, as longjmp requires.
 std::string decodeInto(std::string_view bytes, PngTarget target, RasterImage& out) {
@@ -74,7 +70,7 @@ std::string decodeInto(std::string_view bytes, PngTarget target, RasterImage& ou
     return state.message;
   }
   png_set_read_fn(png, &reader, readFromMemory);
-  png_set_user_limits(png, kMaxSide, kMaxSide);
+  png_set_user_limits(png, kMaxImageSide, kMaxImageSide);
   png_read_info(png, info);
   const png_uint_32 width = png_get_image_width(png, info), height = png_get_image_height(png, info);
   const int depth = png_get_bit_depth(png, info), type = png_get_color_type(png, info);
@@ -98,8 +94,7 @@ std::string decodeInto(std::string_view bytes, PngTarget target, RasterImage& ou
     if (type == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
     if (type == PNG_COLOR_TYPE_GRAY || type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
     if (depth == 16) png_set_strip_16(png);
-    if (type & PNG_COLOR_MASK_ALPHA) png_set_strip_alpha(png);
-    png_set_strip_alpha(png);  // a tRNS chunk expanded by palette_to_rgb
+    png_set_strip_alpha(png);  // an alpha channel, or a tRNS chunk that palette_to_rgb expanded
     png_read_update_info(png, info);
     if (png_get_channels(png, info) != 3 || png_get_bit_depth(png, info) != 8) {
       png_destroy_read_struct(&png, &info, nullptr);

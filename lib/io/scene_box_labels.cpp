@@ -100,7 +100,6 @@ SceneBoxLabels readSceneBoxLabels(const fs::path& mat) {
     matvar_t* cell = Mat_VarGetCell(bboxes.get(), static_cast<int>(f));
     const std::string where_frame = "frame " + std::to_string(f + 1);
     if (!cell || cell->class_type == MAT_C_EMPTY || elementCount(cell) == 0) continue;
-    if (cell->class_type == MAT_C_DOUBLE && elementCount(cell) == 0) continue;
     if (cell->class_type != MAT_C_STRUCT) bad(mat, where_frame + ": the cell is not a struct array");
     for (const char* field : kFields)
       if (!Mat_VarGetStructFieldByName(cell, field, 0)) bad(mat, where_frame + ": no field \"" + field + "\"");
