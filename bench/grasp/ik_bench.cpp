@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "grasp/kinematics.hpp"
+#include "io/math_constants.hpp"
 
 #ifdef CCVFH_HAVE_KDL
 #include <kdl/chain.hpp>
@@ -25,6 +26,7 @@
 
 namespace {
 using namespace ccvfh::grasp;
+using ccvfh::kPi;
 // Thread CPU time rather than wall time: the build machine is shared, and a wall clock would
 // charge other processes' time slices to whichever solver happened to be running.
 struct Clock {
@@ -35,7 +37,6 @@ struct Clock {
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
   }
 };
-constexpr double kPi = 3.14159265358979323846;
 
 double seconds(double a, double b) { return b - a; }
 

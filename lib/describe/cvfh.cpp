@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "io/input_error.hpp"
+#include "io/math_constants.hpp"
 
 namespace ccvfh::describe {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::size_t binOf(double unit, std::size_t bins) {
   // unit in [0, 1]; 1 itself (and rounding just above) goes to the last bin.

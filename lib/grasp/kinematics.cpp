@@ -3,11 +3,11 @@
 #include <cmath>
 
 #include "io/input_error.hpp"
+#include "io/math_constants.hpp"
 
 namespace ccvfh::grasp {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2 * kPi;
 
 }  // namespace

@@ -5,11 +5,11 @@
 
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
+#include "io/math_constants.hpp"
 
 namespace ccvfh::grasp {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 using nlohmann::json;
 namespace fs = std::filesystem;
 

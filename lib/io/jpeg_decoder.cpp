@@ -28,8 +28,6 @@ void onJpegError(j_common_ptr cinfo) {
 }
 void onJpegMessage(j_common_ptr, int) {}  // corrupt-data warnings: the pixels are still decoded
 
-constexpr JDIMENSION kMaxSide = 16384;
-
 std::string decodeInto(std::string_view bytes, RasterImage& out) {
   jpeg_decompress_struct cinfo;
   JpegErrorState state;
@@ -43,7 +41,7 @@ std::string decodeInto(std::string_view bytes, RasterImage& out) {
   jpeg_create_decompress(&cinfo);
   jpeg_mem_src(&cinfo, reinterpret_cast<const unsigned char*>(bytes.data()), static_cast<unsigned long>(bytes.size()));
   jpeg_read_header(&cinfo, TRUE);
-  if (cinfo.image_width > kMaxSide || cinfo.image_height > kMaxSide) {
+  if (cinfo.image_width > kMaxImageSide || cinfo.image_height > kMaxImageSide) {
     jpeg_destroy_decompress(&cinfo);
     return "image is larger than 16384 pixels on a side";
   }

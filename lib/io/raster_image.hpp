@@ -6,6 +6,10 @@
 
 namespace ccvfh::io {
 
+// Larger than any depth camera; a header that claims more is damaged, and decoding it would try
+// to allocate gigabytes.
+inline constexpr std::uint32_t kMaxImageSide = 16384;
+
 struct RasterImage {
   std::uint32_t width = 0, height = 0;
   int channels = 0;   // 1 (grey or depth) or 3 (RGB)

@@ -1,4 +1,5 @@
 #include "synth/catalogue.hpp"
+#include "io/math_constants.hpp"
 
 #include <cmath>
 
@@ -7,7 +8,6 @@
 namespace ccvfh::synth {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 nlohmann::json hsvJson(const Vec3& c) { return {c.x(), c.y(), c.z()}; }
 

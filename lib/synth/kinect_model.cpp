@@ -7,11 +7,11 @@
 #include <Eigen/Geometry>
 
 #include "synth/colour.hpp"
+#include "io/math_constants.hpp"
 
 namespace ccvfh::synth {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Hit {
   double t = std::numeric_limits<double>::infinity();

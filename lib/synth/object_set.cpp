@@ -7,12 +7,12 @@
 #include "io/atomic_file.hpp"
 #include "io/json_file.hpp"
 #include "io/parallel_for.hpp"
+#include "io/math_constants.hpp"
 
 namespace ccvfh::synth {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kVideos[3] = {1, 2, 4};
 constexpr double kElevationDeg[3] = {30, 45, 60};
 

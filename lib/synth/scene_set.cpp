@@ -14,11 +14,11 @@
 #include "synth/kinect_model.hpp"
 #include "synth/object_set.hpp"
 #include "io/parallel_for.hpp"
+#include "io/math_constants.hpp"
 
 namespace ccvfh::synth {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMinVisiblePoints = 300;  // "every object visible": enough points to segment and describe
 
 std::string sceneName(int index) {

@@ -5,11 +5,11 @@
 #include <stdexcept>
 
 #include "synth/colour.hpp"
+#include "io/math_constants.hpp"
 
 namespace ccvfh::synth {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Entry and exit of the ray o + t d with the sphere (c, r); false when it misses.
 bool raySphere(const Vec3& o, const Vec3& d, const Vec3& c, double r, double& t0, double& t1) {

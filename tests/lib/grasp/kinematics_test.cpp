@@ -1,6 +1,7 @@
 // Forward and inverse kinematics of the UR family: round trips over random joint vectors,
 // singular and unreachable poses, joint-limit wrapping, and FK against KDL (the library version).
 #include "grasp/kinematics.hpp"
+#include "io/math_constants.hpp"
 
 #include <cmath>
 #include <random>
@@ -15,7 +16,6 @@
 namespace ccvfh::grasp {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Joints fullTurnLimit(double v) { return Joints{v, v, v, v, v, v}; }
 

@@ -79,7 +79,7 @@ TEST(SceneBoxLabels, AFileWrittenByLibmatioIsReadBack) {
   EXPECT_EQ(l.frames[2][0].right, 639);
 }
 
-std::string errorOf(const std::filesystem::path& p) {
+std::string labelFileErrorOf(const std::filesystem::path& p) {
   try {
     readSceneBoxLabels(p);
   } catch (const InputError& e) {
@@ -91,17 +91,17 @@ std::string errorOf(const std::filesystem::path& p) {
 TEST(SceneBoxLabels, DamagedAndForeignFilesAreOneLineErrors) {
   ScratchDir dir;
   test::writeText(dir / "garbage.mat", std::string(300, 'x'));
-  EXPECT_NE(errorOf(dir / "garbage.mat").find("is not a MATLAB MAT-file"), std::string::npos) << errorOf(dir / "garbage.mat");
+  EXPECT_NE(labelFileErrorOf(dir / "garbage.mat").find("is not a MATLAB MAT-file"), std::string::npos) << labelFileErrorOf(dir / "garbage.mat");
   writeLabels(dir / "other.mat", {{{"cap", 1, 1, 2, 3, 4}}}, "something_else");
-  EXPECT_NE(errorOf(dir / "other.mat").find("no readable variable \"bboxes\""), std::string::npos);
+  EXPECT_NE(labelFileErrorOf(dir / "other.mat").find("no readable variable \"bboxes\""), std::string::npos);
   writeLabels(dir / "bad.mat", {{{"cap", 1, 0, 2, 3, 4}}});  // row 0 is not a 1-based index
-  EXPECT_NE(errorOf(dir / "bad.mat").find("frame 1 box 1 top"), std::string::npos) << errorOf(dir / "bad.mat");
-  EXPECT_NE(errorOf(dir / "missing.mat").find("does not exist"), std::string::npos);
+  EXPECT_NE(labelFileErrorOf(dir / "bad.mat").find("frame 1 box 1 top"), std::string::npos) << labelFileErrorOf(dir / "bad.mat");
+  EXPECT_NE(labelFileErrorOf(dir / "missing.mat").find("does not exist"), std::string::npos);
   // A real label file cut short.
   writeLabels(dir / "full.mat", {{{"cap", 1, 10, 20, 30, 45}}, {{"bowl", 1, 1, 2, 3, 4}}});
   const std::string bytes = test::readText(dir / "full.mat");
   test::writeText(dir / "cut.mat", bytes.substr(0, bytes.size() - 60));
-  const std::string cut = errorOf(dir / "cut.mat");
+  const std::string cut = labelFileErrorOf(dir / "cut.mat");
   EXPECT_NE(cut, "(no error)");
   EXPECT_EQ(cut.find('\n'), std::string::npos);
 }

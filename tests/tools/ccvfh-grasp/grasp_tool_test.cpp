@@ -14,14 +14,15 @@
 #include <nlohmann/json.hpp>
 
 #include "support/test_support.hpp"
+#include "io/math_constants.hpp"
 
 namespace {
 
 using nlohmann::json;
+using ccvfh::kPi;
 using ccvfh::test::runTool;
 using ccvfh::test::ScratchDir;
 using ccvfh::test::shellQuote;
-constexpr double kPi = 3.14159265358979323846;
 
 struct Surface {
   std::vector<Eigen::Vector3d> points, normals;  // base frame
