@@ -12,10 +12,19 @@ option(CCVFH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CCVFH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CCVFH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(CCVFH_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# Most of a translation unit's time is spent parsing PCL, Eigen, nlohmann-json, spdlog and CLI11,
+# and instantiating the same json templates again; compiling each target's sources in batches
+# (CMake's unity build) does that once per batch. docs/conventions.md "Build" has the measurement.
+# Names at file scope must then be unique within a target. OFF compiles file by file.
+option(CCVFH_UNITY_BUILD "Compile each target's sources in batches (CMake unity build)" ON)
+set(CMAKE_UNITY_BUILD ${CCVFH_UNITY_BUILD})
 
 # Warnings are errors only in our own targets; PCL/VTK headers are included as SYSTEM.
 set(CCVFH_WARNINGS -Wall -Wextra)
 if(CCVFH_SANITIZE)
+  # AddressSanitizer's documentation asks for -O1 or higher; instrumented -O3 code takes far longer
+  # to compile, for the same checks.
+  string(REPLACE "-O3" "-O1" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # Eigen turns EIGEN_MALLOC_ALREADY_ALIGNED off under __SANITIZE_ADDRESS__ (Memory.h), changing how
@@ -75,12 +84,26 @@ target_link_libraries(ccvfh_opencv INTERFACE OpenCVModules::opencv)
 
 # Helper: declare one library stage.  Every stage lives in lib/<stage>/ and is
 # included as <stage>/<header>.hpp.
+#
+# A stage library is compiled in unity batches by the external library its files call. A tool links
+# only the objects of a stage that it calls, and every object brings the shared libraries it calls
+# into the tool's start-up: one batch of all a stage's files would give ccvfh-grasp PCL and OpenCV
+# (8 libraries become 44). Files not named by ccvfh_unity_group go into the stage's "plain" batch.
 function(ccvfh_stage_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD_MODE GROUP)
+  set_source_files_properties(${ARG_SOURCES} PROPERTIES UNITY_GROUP plain)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/lib)
   target_compile_options(${name} PRIVATE ${CCVFH_WARNINGS})
   target_link_libraries(${name} PUBLIC ${ARG_DEPENDS})
+endfunction()
+
+# ccvfh_unity_group(TARGET GROUP SOURCE...): these sources of a stage library call GROUP (pcl,
+# opencv, libpng, ...) and are batched only with each other. The linkage test
+# (tests/tools/linkage) fails when a tool gains libraries because a file sits in the wrong batch.
+function(ccvfh_unity_group target group)
+  set_source_files_properties(${ARGN} TARGET_DIRECTORY ${target} PROPERTIES UNITY_GROUP ${group})
 endfunction()
 
 function(ccvfh_tool name)
