@@ -106,9 +106,33 @@ function(ccvfh_unity_group target group)
   set_source_files_properties(${ARGN} TARGET_DIRECTORY ${target} PROPERTIES UNITY_GROUP ${group})
 endfunction()
 
+# ccvfh_optional_module(NAME SOURCES ... DEPENDS ...): a shared module that a stage loads on first
+# use (lib/io/optional_module.hpp), written into bin/ beside the tools. Every executable built here
+# depends on the modules and has bin/ on its run path, so tests and benchmarks find them too.
+set(CMAKE_BUILD_RPATH ${PROJECT_BINARY_DIR}/bin)
+function(ccvfh_optional_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(${name} MODULE ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE ${CCVFH_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS})
+  # The stage code linked in stays the module's own; only its entry function is looked up.
+  target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL)
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  set_property(GLOBAL APPEND PROPERTY CCVFH_OPTIONAL_MODULES ${name})
+endfunction()
+
+# ccvfh_needs_modules(TARGET): build the optional modules before TARGET can run.
+function(ccvfh_needs_modules target)
+  get_property(modules GLOBAL PROPERTY CCVFH_OPTIONAL_MODULES)
+  if(modules)
+    add_dependencies(${target} ${modules})
+  endif()
+endfunction()
+
 function(ccvfh_tool name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  ccvfh_needs_modules(${name})
   target_compile_options(${name} PRIVATE ${CCVFH_WARNINGS})
   target_link_libraries(${name} PRIVATE ccvfh_tool_support ${ARG_DEPENDS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

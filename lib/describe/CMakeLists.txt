@@ -1,5 +1,6 @@
 ccvfh_stage_library(ccvfh_describe
-  SOURCES color_histogram.cpp surface.cpp normals.cpp cvfh.cpp descriptor.cpp pcl_descriptors.cpp batch.cpp plot.cpp
+  SOURCES color_histogram.cpp surface.cpp normals.cpp cvfh.cpp descriptor.cpp stock_pcl_module.cpp batch.cpp plot.cpp
   DEPENDS ccvfh_io ccvfh_pcl ccvfh_opencv Threads::Threads)
-ccvfh_unity_group(ccvfh_describe pcl descriptor.cpp pcl_descriptors.cpp)
 ccvfh_unity_group(ccvfh_describe opencv plot.cpp)
+# The stock-PCL descriptors (*-pcl, our-cvfh, esf, gasd-color), loaded only when one is asked for.
+ccvfh_optional_module(ccvfh_describe_pcl SOURCES pcl_descriptors.cpp stock_pcl_entry.cpp DEPENDS ccvfh_describe ccvfh_pcl)

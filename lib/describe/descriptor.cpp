@@ -7,6 +7,7 @@
 #include <map>
 
 #include "describe/color_histogram.hpp"
+#include "describe/stock_pcl_module.hpp"
 #include "io/input_error.hpp"
 
 namespace ccvfh::describe {
@@ -197,22 +198,22 @@ std::vector<float> describeCloud(const io::LoadedCloud& cloud, const DescribeOpt
   std::vector<float> out;
   out.reserve(di.dimension);
   if (d == "color-cvfh" || d == "color-cvfh-pcl" || d == "color-hist") out = colorHistogram(*cloud.cloud);
-  if (d == "gasd-color") return finiteOrThrow(pcl_stock::gasdColor(cloud));
+  if (d == "gasd-color") return finiteOrThrow(stockPclDescriptors().gasd_color(cloud));
   if (!di.shape) return out;
 
   Surface s = finiteSurface(cloud, opt.pixel_normals && opt.voxel_size <= 0.0f);
   if (opt.voxel_size > 0.0f) s = voxelDownsample(s, opt.voxel_size);
   requireShape(s, nullptr);
-  if (d == "esf") return finiteOrThrow(pcl_stock::esf(s));
+  if (d == "esf") return finiteOrThrow(stockPclDescriptors().esf(s));
 
   CvfhHistogram h{};
   if (d == "cvfh-pcl" || d == "color-cvfh-pcl") {
     std::vector<std::size_t> sizes;
-    const auto hists = pcl_stock::cvfh(s, opt.normal_radius, opt.cvfh, &sizes);
+    const auto hists = stockPclDescriptors().cvfh(s, opt.normal_radius, opt.cvfh, &sizes);
     if (hists.empty()) throw UnusableCloud("pcl::CVFHEstimation returned no histogram");
     h = reduceRegions(hists, sizes, opt.reduction);
   } else if (d == "vfh-pcl") {
-    h = pcl_stock::vfh(s, opt.normal_radius);
+    h = stockPclDescriptors().vfh(s, opt.normal_radius);
   } else {
     const NeighbourSearch::Mode mode = chooseMode(s, opt.pixel_normals);
     const SurfaceNormals normals = estimateNormals(s, {}, opt.normal_radius, mode);
@@ -221,7 +222,7 @@ std::vector<float> describeCloud(const io::LoadedCloud& cloud, const DescribeOpt
       h = vfhWhole(s, normals);
     } else if (d == "our-cvfh") {
       std::vector<std::size_t> sizes;
-      const auto hists = pcl_stock::ourCvfh(s, normals, opt.cvfh, &sizes);
+      const auto hists = stockPclDescriptors().our_cvfh(s, normals, opt.cvfh, &sizes);
       if (hists.empty()) throw UnusableCloud("pcl::OURCVFHEstimation returned no histogram");
       h = reduceRegions(hists, sizes, opt.reduction);
     } else {

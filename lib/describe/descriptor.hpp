@@ -62,17 +62,4 @@ std::vector<float> describeCloud(const io::LoadedCloud& cloud, const DescribeOpt
 CvfhHistogram reduceRegions(const std::vector<CvfhHistogram>& hists, const std::vector<std::size_t>& sizes,
                             const std::string& reduction);
 
-// The stock-PCL descriptors (pcl_descriptors.cpp).
-namespace pcl_stock {
-// pcl::NormalEstimation (radius, kd-tree, no OpenMP) + pcl::CVFHEstimation with the same
-// parameters, setNormalizeBins(true); one histogram per region.
-std::vector<CvfhHistogram> cvfh(const Surface& s, float normal_radius, const CvfhOptions& opt,
-                                std::vector<std::size_t>* region_sizes = nullptr);
-CvfhHistogram vfh(const Surface& s, float normal_radius);
-std::vector<CvfhHistogram> ourCvfh(const Surface& s, const SurfaceNormals& normals, const CvfhOptions& opt,
-                                   std::vector<std::size_t>* region_sizes = nullptr);
-std::vector<float> esf(const Surface& s);
-std::vector<float> gasdColor(const io::LoadedCloud& cloud);
-}  // namespace pcl_stock
-
 }  // namespace ccvfh::describe

@@ -12,7 +12,7 @@
 #include <pcl/features/vfh.h>
 #include <pcl/search/kdtree.h>
 
-#include "describe/descriptor.hpp"
+#include "describe/stock_pcl_module.hpp"
 
 namespace ccvfh::describe::pcl_stock {
 namespace {

@@ -4,7 +4,8 @@
 
 namespace ccvfh::segment {
 
-// The seed paper's section II.A on stock PCL: ROI, RANSAC plane(s), Euclidean clustering.
+// The seed paper's section II.A on stock PCL: ROI, RANSAC plane(s), Euclidean clustering. Built into
+// libccvfh_segment_pcl.so: call it through stockPclSegmentation() (stock_pcl_module.hpp).
 Segmentation segmentRansacEuclidean(const io::Cloud& cloud, const SegmentOptions& opt);
 
 // Organised fast path on the pixel grid (cloud.isOrganized() must hold).

@@ -8,6 +8,7 @@
 #include "io/input_error.hpp"
 #include "segment/methods.hpp"
 #include "segment/pixel_grid.hpp"
+#include "segment/stock_pcl_module.hpp"
 
 namespace ccvfh::segment {
 
@@ -36,12 +37,12 @@ Segmentation segmentScene(const io::Cloud& cloud, const SegmentOptions& opt) {
                                                     std::to_string(grid->cloud.height) +
                                                     " camera, segmented on that grid");
     } else {
-      seg = segmentRansacEuclidean(cloud, opt);
+      seg = stockPclSegmentation().ransac_euclidean(cloud, opt);
       seg.warnings.insert(seg.warnings.begin(),
                           "the cloud is not organised: --method organized fell back to ransac-euclidean");
     }
   } else {
-    seg = segmentRansacEuclidean(cloud, opt);
+    seg = stockPclSegmentation().ransac_euclidean(cloud, opt);
   }
   if (!seg.support) seg.warnings.push_back("no support plane found");
   if (seg.objects.empty()) seg.warnings.push_back("no object found");

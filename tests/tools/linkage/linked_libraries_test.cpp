@@ -46,11 +46,13 @@ TEST_P(LinkedLibraries, NoGdalAndNoMoreLibrariesThanTheBound) {
   ASSERT_NE(ldd.find("libc.so"), std::string::npos) << ldd;  // ldd did run on a dynamic executable
   EXPECT_EQ(ldd.find("libgdal"), std::string::npos) << b.tool << " links GDAL (through OpenCV imgcodecs?)\n" << ldd;
   EXPECT_EQ(ldd.find("libopencv_imgcodecs"), std::string::npos) << b.tool << "\n" << ldd;
+  // PCL is only in the modules that the stock-PCL methods load on first use (io/optional_module.hpp).
+  EXPECT_EQ(ldd.find("libpcl_"), std::string::npos) << b.tool << " links PCL\n" << ldd;
   EXPECT_LE(lines(ldd), b.max_libraries) << b.tool << "\n" << ldd;
 }
 
 INSTANTIATE_TEST_SUITE_P(Tools, LinkedLibraries,
-                         ::testing::Values(Bound{"ccvfh-segment", 45}, Bound{"ccvfh-describe", 45},
+                         ::testing::Values(Bound{"ccvfh-segment", 32}, Bound{"ccvfh-describe", 32},
                                            Bound{"ccvfh-train", 30}, Bound{"ccvfh-eval", 85},
                                            Bound{"ccvfh-grasp", 12}, Bound{"ccvfh-synth", 15},
                                            Bound{"ccvfh-dataset", 55}),

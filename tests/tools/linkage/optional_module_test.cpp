@@ -1,0 +1,75 @@
+// The stock-PCL methods are modules loaded on first use (lib/io/optional_module.hpp), so that the
+// tools start without PCL. The default methods must not need them, and a module that cannot be
+// loaded is one line and exit 2, with nothing written.
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "io/cloud_io.hpp"
+#include "lib/segment/synthetic_scene.hpp"
+#include "support/test_support.hpp"
+
+namespace ccvfh {
+namespace {
+using test::runTool;
+using test::ScratchDir;
+using test::shellQuote;
+
+// Each test runs in a process of its own (gtest_discover_tests), and the tools inherit this.
+class WithoutModules : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::filesystem::create_directories(dir_ / "no-modules");
+    ::setenv("CCVFH_MODULE_DIR", (dir_ / "no-modules").c_str(), 1);
+    io::saveCloud(dir_ / "scene.pcd", *test::defaultScene().cloud);
+  }
+  void TearDown() override { ::unsetenv("CCVFH_MODULE_DIR"); }
+  std::string path(const std::string& name) const { return shellQuote((dir_ / name).string()); }
+  ScratchDir dir_;
+};
+
+TEST_F(WithoutModules, TheDefaultMethodsRun) {
+  const auto seg = runTool("ccvfh-segment", path("scene.pcd") + " -q --output " + path("segments"));
+  ASSERT_EQ(seg.exit_code, 0) << seg.err;
+  const auto desc = runTool("ccvfh-describe", path("segments/object_001.pcd") + " -q --output " + path("f.csv"));
+  ASSERT_EQ(desc.exit_code, 0) << desc.err;
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "f.csv"));
+}
+
+TEST_F(WithoutModules, AStockPclMethodIsOneLineAndExit2AndWritesNothing) {
+  const auto seg = runTool("ccvfh-segment", path("scene.pcd") + " -q --method ransac-euclidean --output " + path("segments"));
+  EXPECT_EQ(seg.exit_code, 2) << seg.err;
+  EXPECT_NE(seg.err.find("libccvfh_segment_pcl.so"), std::string::npos) << seg.err;
+  EXPECT_NE(seg.err.find("CCVFH_MODULE_DIR"), std::string::npos) << seg.err;
+  EXPECT_EQ(std::count(seg.err.begin(), seg.err.end(), '\n'), 1) << seg.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "segments/segments.json"));
+
+  ::unsetenv("CCVFH_MODULE_DIR");
+  ASSERT_EQ(runTool("ccvfh-segment", path("scene.pcd") + " -q --output " + path("segments")).exit_code, 0);
+  ::setenv("CCVFH_MODULE_DIR", (dir_ / "no-modules").c_str(), 1);
+  for (const char* d : {"cvfh-pcl", "our-cvfh", "gasd-color"}) {
+    const auto desc = runTool("ccvfh-describe", path("segments/object_001.pcd") + " -q --descriptor " + d +
+                                                    " --output " + path("f.csv"));
+    EXPECT_EQ(desc.exit_code, 2) << d << ": " << desc.err;
+    EXPECT_NE(desc.err.find("libccvfh_describe_pcl.so"), std::string::npos) << desc.err;
+    EXPECT_EQ(std::count(desc.err.begin(), desc.err.end(), '\n'), 1) << desc.err;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "f.csv")) << d;
+  }
+}
+
+TEST(OptionalModules, AreFoundBesideTheTools) {
+  ScratchDir dir;
+  io::saveCloud(dir / "scene.pcd", *test::defaultScene().cloud);
+  const auto seg = runTool("ccvfh-segment", shellQuote((dir / "scene.pcd").string()) +
+                                                " -q --method ransac-euclidean --output " + shellQuote((dir / "s").string()));
+  ASSERT_EQ(seg.exit_code, 0) << seg.err;
+  const auto desc = runTool("ccvfh-describe", shellQuote((dir / "s/object_001.pcd").string()) +
+                                                  " -q --descriptor cvfh-pcl --output " + shellQuote((dir / "f.csv").string()));
+  ASSERT_EQ(desc.exit_code, 0) << desc.err;
+}
+
+}  // namespace
+}  // namespace ccvfh
