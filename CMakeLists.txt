@@ -108,7 +108,8 @@ endfunction()
 
 # ccvfh_optional_module(NAME SOURCES ... DEPENDS ...): a shared module that a stage loads on first
 # use (lib/io/optional_module.hpp), written into bin/ beside the tools. Every executable built here
-# depends on the modules and has bin/ on its run path, so tests and benchmarks find them too.
+# depends on the modules and has bin/ on its run path, so benchmarks find them too (test programs
+# also set CCVFH_MODULE_DIR: tests/support/module_environment.cpp says why).
 set(CMAKE_BUILD_RPATH ${PROJECT_BINARY_DIR}/bin)
 function(ccvfh_optional_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})

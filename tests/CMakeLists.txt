@@ -13,7 +13,7 @@ target_compile_definitions(ccvfh_test_support PUBLIC
 # ccvfh_add_test(NAME SOURCES a.cpp ... DEPENDS libs... [TOOLS ccvfh-x ...])
 function(ccvfh_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;TOOLS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
+  add_executable(${name} ${ARG_SOURCES} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support/module_environment.cpp)
   target_compile_options(${name} PRIVATE ${CCVFH_WARNINGS})
   target_link_libraries(${name} PRIVATE ccvfh_test_support GTest::gtest_main ${ARG_DEPENDS})
   ccvfh_needs_modules(${name})

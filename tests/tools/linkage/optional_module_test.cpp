@@ -26,7 +26,6 @@ class WithoutModules : public ::testing::Test {
     ::setenv("CCVFH_MODULE_DIR", (dir_ / "no-modules").c_str(), 1);
     io::saveCloud(dir_ / "scene.pcd", *test::defaultScene().cloud);
   }
-  void TearDown() override { ::unsetenv("CCVFH_MODULE_DIR"); }
   std::string path(const std::string& name) const { return shellQuote((dir_ / name).string()); }
   ScratchDir dir_;
 };
@@ -47,7 +46,7 @@ TEST_F(WithoutModules, AStockPclMethodIsOneLineAndExit2AndWritesNothing) {
   EXPECT_EQ(std::count(seg.err.begin(), seg.err.end(), '\n'), 1) << seg.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "segments/segments.json"));
 
-  ::unsetenv("CCVFH_MODULE_DIR");
+  ::setenv("CCVFH_MODULE_DIR", CCVFH_TOOL_DIR, 1);
   ASSERT_EQ(runTool("ccvfh-segment", path("scene.pcd") + " -q --output " + path("segments")).exit_code, 0);
   ::setenv("CCVFH_MODULE_DIR", (dir_ / "no-modules").c_str(), 1);
   for (const char* d : {"cvfh-pcl", "our-cvfh", "gasd-color"}) {
@@ -61,6 +60,7 @@ TEST_F(WithoutModules, AStockPclMethodIsOneLineAndExit2AndWritesNothing) {
 }
 
 TEST(OptionalModules, AreFoundBesideTheTools) {
+  ::unsetenv("CCVFH_MODULE_DIR");  // set for every test program by tests/support/module_environment.cpp
   ScratchDir dir;
   io::saveCloud(dir / "scene.pcd", *test::defaultScene().cloud);
   const auto seg = runTool("ccvfh-segment", shellQuote((dir / "scene.pcd").string()) +
