@@ -5,3 +5,6 @@ foreach(stage IN LISTS CCVFH_STAGES)
     add_subdirectory(${stage})
   endif()
 endforeach()
+
+# process/: the baseline programs that bench/process.sh times as whole processes against the tools.
+add_subdirectory(process)

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Whole processes, as a user times them in a shell loop: each tool against the program a PCL user
+# would write for the same step (bench/process/), on the same file, RUNS times each (default 9),
+# median wall time and the ratio. Then 150 Table II scenes segmented by one ccvfh-segment call.
+#   bench/process.sh [BUILD_DIR] [RUNS]
+# Needs ../shared/data/real (a mOSD frame and the Washington banana). BASELINE_BATCH=1 also runs the
+# tutorial program once over the 150 scenes (about two and a half minutes).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build}
+runs=${2:-9}
+real=${CCVFH_REAL_DIR:-$root/../shared/data/real}
+bin=$build/bin
+base=$build/bench/process
+frame=$real/mosd-learn/learn0.pcd
+banana=$real/wrgbd-sample/banana_1_1_1.pcd
+for f in "$bin/ccvfh-segment" "$bin/ccvfh-describe" "$bin/ccvfh-synth" "$base/pcl_tutorial_segment" "$base/pcl_cvfh_describe"; do
+  [[ -x $f ]] || { echo "process: $f is not built (cmake --build $build)" >&2; exit 2; }
+done
+for f in "$frame" "$banana"; do
+  [[ -f $f ]] || { echo "process: $f is missing (the real data of ../shared/data/real)" >&2; exit 2; }
+done
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# median_ms RUNS CMD...: CMD gets the run number as its last argument (for a fresh output each run).
+median_ms() {
+  local n=$1 times=() start i
+  shift
+  for ((i = 0; i < n; i++)); do
+    start=$(date +%s%N)
+    "$@" "$i" >/dev/null 2>&1 || { echo "process: failed: $*" >&2; exit 1; }
+    times+=($(( ($(date +%s%N) - start) / 1000 )))
+  done
+  local sorted=($(printf '%s\n' "${times[@]}" | sort -n))
+  echo "scale=1; ${sorted[$((n / 2))]} / 1000" | bc
+}
+row() { printf '%-46s %11s %12s %8s\n' "$1" "$2" "$3" "$4"; }
+ratio() { echo "scale=1; $2 / $1" | bc; }
+
+ours_segment() { "$bin/ccvfh-segment" -q "$frame" --output "$work/seg.$1"; }
+tutorial_segment() { "$base/pcl_tutorial_segment" "$frame" "$work/tut.$1"; }
+ours_describe() { "$bin/ccvfh-describe" -q "$banana" --output "$work/f.$1.csv"; }
+pcl_describe() { "$base/pcl_cvfh_describe" "$banana" "$work/p.$1.csv"; }
+ours_batch() { "$bin/ccvfh-segment" -q "$work"/scenes/scene_???.pcd --jobs 2 --output "$work/batch.$1"; }
+tutorial_batch() {
+  local s
+  for s in "$work"/scenes/scene_???.pcd; do "$base/pcl_tutorial_segment" "$s" "$work/tb.$1/$(basename "$s" .pcd)"; done
+}
+
+row step ccvfh_ms baseline_ms ratio
+a=$(median_ms "$runs" ours_segment); b=$(median_ms "$runs" tutorial_segment)
+row "segment one mOSD frame (learn0, 640x480)" "$a" "$b" "$(ratio "$a" "$b")x"
+a=$(median_ms "$runs" ours_describe); b=$(median_ms "$runs" pcl_describe)
+row "describe the Washington banana (color-cvfh)" "$a" "$b" "$(ratio "$a" "$b")x"
+"$bin/ccvfh-synth" -q scenes --output "$work/scenes" --count 150 --seed 1 >/dev/null
+a=$(median_ms 3 ours_batch)
+if [[ ${BASELINE_BATCH:-0} == 1 ]]; then
+  b=$(median_ms 1 tutorial_batch)
+  row "segment 150 Table II scenes (--jobs 2)" "$a" "$b" "$(ratio "$a" "$b")x"
+else
+  row "segment 150 Table II scenes (--jobs 2)" "$a" "-" "-"
+fi

@@ -1,0 +1,7 @@
+# The baseline programs of bench/process.sh: what a PCL user would write, built against stock PCL.
+add_executable(pcl_tutorial_segment pcl_tutorial_segment.cpp)
+add_executable(pcl_cvfh_describe pcl_cvfh_describe.cpp)
+foreach(t pcl_tutorial_segment pcl_cvfh_describe)
+  target_link_libraries(${t} PRIVATE ccvfh_pcl_io)
+  set_target_properties(${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench/process)
+endforeach()

@@ -1,0 +1,81 @@
+// The baseline of bench/process.sh: the segmentation of PCL's "Euclidean Cluster Extraction"
+// tutorial as the program a PCL user would write, timed as a whole process like ccvfh-segment.
+// Its steps and parameters follow the tutorial (pointclouds.org, segmentation/cluster_extraction):
+// a 1 cm voxel grid, RANSAC planes (2 cm, 100 iterations) removed while more than 30 % of the points
+// remain, then Euclidean clusters (2 cm, 100 to 25,000 points), each written as a PCD. The points
+// are XYZRGB and the files binary, as ccvfh-segment writes them, so both programs do the same I/O.
+//   pcl_tutorial_segment SCENE.pcd OUT_DIR
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <pcl/ModelCoefficients.h>
+#include <pcl/filters/extract_indices.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+using Cloud = pcl::PointCloud<pcl::PointXYZRGB>;
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: pcl_tutorial_segment SCENE.pcd OUT_DIR\n");
+    return 2;
+  }
+  Cloud::Ptr cloud(new Cloud);
+  if (pcl::io::loadPCDFile(argv[1], *cloud) != 0) return 2;
+
+  Cloud::Ptr filtered(new Cloud);
+  pcl::VoxelGrid<pcl::PointXYZRGB> grid;
+  grid.setInputCloud(cloud);
+  grid.setLeafSize(0.01f, 0.01f, 0.01f);
+  grid.filter(*filtered);
+
+  pcl::SACSegmentation<pcl::PointXYZRGB> sac;
+  sac.setOptimizeCoefficients(true);
+  sac.setModelType(pcl::SACMODEL_PLANE);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setMaxIterations(100);
+  sac.setDistanceThreshold(0.02);
+  const std::size_t all = filtered->size();
+  while (filtered->size() > 0.3 * all) {
+    pcl::PointIndices::Ptr inliers(new pcl::PointIndices);
+    pcl::ModelCoefficients coefficients;
+    sac.setInputCloud(filtered);
+    sac.segment(*inliers, coefficients);
+    if (inliers->indices.empty()) break;
+    pcl::ExtractIndices<pcl::PointXYZRGB> extract;
+    extract.setInputCloud(filtered);
+    extract.setIndices(inliers);
+    extract.setNegative(true);
+    Cloud::Ptr rest(new Cloud);
+    extract.filter(*rest);
+    filtered.swap(rest);
+  }
+
+  pcl::search::KdTree<pcl::PointXYZRGB>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZRGB>);
+  tree->setInputCloud(filtered);
+  std::vector<pcl::PointIndices> clusters;
+  pcl::EuclideanClusterExtraction<pcl::PointXYZRGB> ec;
+  ec.setClusterTolerance(0.02);
+  ec.setMinClusterSize(100);
+  ec.setMaxClusterSize(25000);
+  ec.setSearchMethod(tree);
+  ec.setInputCloud(filtered);
+  ec.extract(clusters);
+
+  std::filesystem::create_directories(argv[2]);
+  pcl::PCDWriter writer;
+  for (std::size_t k = 0; k < clusters.size(); ++k) {
+    Cloud object(*filtered, clusters[k].indices);
+    writer.writeBinary(std::string(argv[2]) + "/cluster_" + std::to_string(k + 1) + ".pcd", object);
+  }
+  std::printf("%zu clusters\n", clusters.size());
+  return 0;
+}
