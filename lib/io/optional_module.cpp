@@ -39,7 +39,10 @@ void* loadModuleEntry(const std::string& file, const char* entry) {
       throw InputError(c, std::string("has no function ") + entry + " (" + loaderError() + ")",
                        "rebuild ccvfh: the module is from another version");
     }
-    reason = loaderError();
+    // Keep the first candidate's reason: when the module beside the tool exists but cannot be loaded
+    // (a library it needs is missing), the bare name's "cannot open" would hide why.
+    const std::string why = loaderError();
+    if (reason.empty()) reason = why;
   }
   throw InputError(file, "cannot be loaded: " + reason,
                    "building the tools builds it into their folder; keep it beside them or set CCVFH_MODULE_DIR "
