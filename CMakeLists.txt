@@ -87,8 +87,8 @@ target_link_libraries(ccvfh_opencv INTERFACE OpenCVModules::opencv)
 #
 # A stage library is compiled in unity batches by the external library its files call. A tool links
 # only the objects of a stage that it calls, and every object brings the shared libraries it calls
-# into the tool's start-up: one batch of all a stage's files would give ccvfh-grasp PCL and OpenCV
-# (8 libraries become 44). Files not named by ccvfh_unity_group go into the stage's "plain" batch.
+# into the tool's start-up: one batch of all a stage's files gave ccvfh-grasp PCL and OpenCV
+# (8 libraries became 44, measured before the PCL methods moved into modules). Files not named by ccvfh_unity_group go into the stage's "plain" batch.
 function(ccvfh_stage_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
@@ -99,8 +99,8 @@ function(ccvfh_stage_library name)
   target_link_libraries(${name} PUBLIC ${ARG_DEPENDS})
 endfunction()
 
-# ccvfh_unity_group(TARGET GROUP SOURCE...): these sources of a stage library call GROUP (pcl,
-# opencv, libpng, ...) and are batched only with each other. The linkage test
+# ccvfh_unity_group(TARGET GROUP SOURCE...): these sources of a stage library call GROUP
+# (opencv, libpng, ...) and are batched only with each other. The linkage test
 # (tests/tools/linkage) fails when a tool gains libraries because a file sits in the wrong batch.
 function(ccvfh_unity_group target group)
   set_source_files_properties(${ARGN} TARGET_DIRECTORY ${target} PROPERTIES UNITY_GROUP ${group})
