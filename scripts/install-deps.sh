@@ -3,6 +3,8 @@
 # all there already (safe to run any number of times). Needs root or sudo for apt-get.
 #   scripts/install-deps.sh            build + tests + benchmarks
 #   scripts/install-deps.sh --fuzz     also clang/libFuzzer for the fuzz targets
+#   scripts/install-deps.sh --slurm    also Slurm and munge, for the single-node cluster test
+#                                      (tests/scripts/slurm_table1_test.sh, docs/scale-out.md)
 set -euo pipefail
 
 packages=(
@@ -15,9 +17,13 @@ packages=(
   libgtest-dev libbenchmark-dev
   liborocos-kdl-dev             # KDL: IK baseline in bench/grasp and FK cross-check in tests/lib/grasp
 )
-if [[ "${1:-}" == "--fuzz" ]]; then
-  packages+=(clang libclang-rt-dev)
-fi
+for option in "$@"; do
+  case $option in
+    --fuzz) packages+=(clang libclang-rt-dev) ;;
+    --slurm) packages+=(slurm-wlm munge) ;;
+    *) echo "install-deps: unknown option $option (--fuzz, --slurm)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

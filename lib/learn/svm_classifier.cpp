@@ -131,8 +131,19 @@ std::vector<Prediction> SvmClassifier::predict(const io::FeatureTable& t) const 
   return out;
 }
 
-SvmClassifier trainClassifier(const io::FeatureTable& t, const TrainOptions& o, const std::string& file,
-                              const io::ProgressCallback& progress) {
+namespace {
+
+// Everything the grid search's cells share, built once from the table and the options.
+struct GridSearch {
+  SvmClassifier model;  // descriptor, classes and the grid with empty fold scores
+  std::vector<int> y;
+  std::vector<Fold> folds;
+};
+
+GridSearch prepareGridSearch(const io::FeatureTable& t, const TrainOptions& o, const std::string& file) {
+  GridSearch gs;
+  SvmClassifier& m = gs.model;
+  std::vector<int>& y = gs.y;
   o.check();
   if (o.expect_descriptor && t.descriptor != *o.expect_descriptor)
     throw io::InputError(file, "holds " + t.descriptor + " features, expected " + *o.expect_descriptor,
@@ -145,7 +156,6 @@ SvmClassifier trainClassifier(const io::FeatureTable& t, const TrainOptions& o, 
                                    o.expect_parameters->dump(), "describe the objects with the expected settings");
   if (t.rows() == 0) throw io::InputError(file, "has no rows", "nothing to train on");
 
-  SvmClassifier m;
   m.descriptor = t.descriptor;
   m.dimension = t.dimension;
   m.parameters = t.parameters;
@@ -168,7 +178,7 @@ SvmClassifier trainClassifier(const io::FeatureTable& t, const TrainOptions& o, 
     m.classes.push_back(name);
   }
   const int k = static_cast<int>(m.classes.size());
-  std::vector<int> y(t.rows());
+  y.assign(t.rows(), 0);
   m.class_counts.assign(k, 0);
   for (std::size_t i = 0; i < t.rows(); ++i) ++m.class_counts[y[i] = index[t.labels[i]]];
   for (int c = 0; c < k; ++c)
@@ -180,7 +190,8 @@ SvmClassifier trainClassifier(const io::FeatureTable& t, const TrainOptions& o, 
   // Folds: scaling is learnt on each fold's training part only, as the final model's is learnt
   // on the training set only; otherwise the held-out score would be optimistic.
   const std::vector<int> fold_of = stratifiedFolds(y, o.folds, o.seed);
-  std::vector<Fold> folds(o.folds);
+  std::vector<Fold>& folds = gs.folds;
+  folds.resize(o.folds);
   for (int f = 0; f < o.folds; ++f) {
     std::vector<bool> in_train(t.rows());
     for (std::size_t i = 0; i < t.rows(); ++i) in_train[i] = fold_of[i] != f;
@@ -210,16 +221,52 @@ SvmClassifier trainClassifier(const io::FeatureTable& t, const TrainOptions& o, 
       p.fold_scores.assign(o.folds, 0.0);
       cvr.grid.push_back(p);
     }
-  io::parallelFor(cvr.grid.size() * o.folds, o.jobs, [&](std::size_t task) {
-    GridPoint& p = cvr.grid[task / o.folds];
-    const Fold& fo = folds[task % o.folds];
-    const auto svm = fitSvm(fo.train_x, fo.train_y, o.kernel, p.c, p.gamma, fo.weights);
-    std::vector<int> predicted(fo.test_x.rows);
-    // Row by row: OpenCV's batch predict would start its own thread pool inside ours.
-    for (int r = 0; r < fo.test_x.rows; ++r)
-      predicted[r] = static_cast<int>(std::lround(svm->predict(fo.test_x.row(r))));
-    p.fold_scores[task % o.folds] = balancedAccuracy(fo.test_classes, predicted, k);
-  }, progress);
+  return gs;
+}
+
+// Cell `task` = grid point task / folds, held-out fold task % folds: balanced accuracy.
+double scoreCell(const GridSearch& gs, const TrainOptions& o, std::size_t task) {
+  const GridPoint& p = gs.model.cross_validation.grid[task / o.folds];
+  const Fold& fo = gs.folds[task % o.folds];
+  const auto svm = fitSvm(fo.train_x, fo.train_y, o.kernel, p.c, p.gamma, fo.weights);
+  std::vector<int> predicted(fo.test_x.rows);
+  // Row by row: OpenCV's batch predict would start its own thread pool inside ours.
+  for (int r = 0; r < fo.test_x.rows; ++r)
+    predicted[r] = static_cast<int>(std::lround(svm->predict(fo.test_x.row(r))));
+  return balancedAccuracy(fo.test_classes, predicted, static_cast<int>(gs.model.classes.size()));
+}
+
+}  // namespace
+
+std::size_t gridCellCount(const TrainOptions& o) {
+  o.check();
+  return o.c_grid.size() * (o.kernel == Kernel::Rbf ? o.gamma_grid.size() : 1) * static_cast<std::size_t>(o.folds);
+}
+
+std::vector<double> scoreGridCells(const io::FeatureTable& t, const TrainOptions& o, const std::string& file,
+                                   std::size_t first, std::size_t last, const io::ProgressCallback& progress) {
+  o.check();
+  if (first > last || last > gridCellCount(o)) throw std::logic_error("scoreGridCells: cell range out of the grid");
+  const GridSearch gs = prepareGridSearch(t, o, file);
+  std::vector<double> scores(last - first, 0.0);
+  io::parallelFor(scores.size(), o.jobs, [&](std::size_t i) { scores[i] = scoreCell(gs, o, first + i); }, progress);
+  return scores;
+}
+
+SvmClassifier trainClassifier(const io::FeatureTable& t, const TrainOptions& o, const std::string& file,
+                              const io::ProgressCallback& progress, const std::vector<double>* cell_scores) {
+  o.check();
+  GridSearch gs = prepareGridSearch(t, o, file);
+  SvmClassifier& m = gs.model;
+  const std::vector<int>& y = gs.y;
+  const int k = static_cast<int>(m.classes.size());
+  CrossValidation& cvr = m.cross_validation;
+  const std::size_t cells = cvr.grid.size() * o.folds;
+  if (cell_scores && cell_scores->size() != cells)
+    throw std::logic_error("trainClassifier: cell_scores does not hold one score per cell");
+  std::vector<double> scores = cell_scores ? *cell_scores : std::vector<double>(cells, 0.0);
+  if (!cell_scores) io::parallelFor(cells, o.jobs, [&](std::size_t task) { scores[task] = scoreCell(gs, o, task); }, progress);
+  for (std::size_t task = 0; task < cells; ++task) cvr.grid[task / o.folds].fold_scores[task % o.folds] = scores[task];
 
   // Highest mean score; ties go to the smaller C, then the smaller gamma (the smoother model).
   for (std::size_t i = 0; i < cvr.grid.size(); ++i) {

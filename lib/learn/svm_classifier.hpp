@@ -66,8 +66,19 @@ struct SvmClassifier {
 // Checks the table (labels present, at least 2 classes, each with >= folds rows, expected
 // descriptor), runs the seeded grid search over options.jobs threads and trains the final SVM
 // on all rows. `file` names the features in error messages. Progress counts grid x fold fits.
+// With `cell_scores` (one per cell, from scoreGridCells over the whole grid), the grid search is
+// not run again: the model is the same, byte for byte, as when it is.
 SvmClassifier trainClassifier(const io::FeatureTable& t, const TrainOptions& options, const std::string& file,
-                              const io::ProgressCallback& progress = {});
+                              const io::ProgressCallback& progress = {},
+                              const std::vector<double>* cell_scores = nullptr);
+
+// The grid search as independent cells, so that a cluster can run them as separate jobs: cell
+// i is grid point i / folds (C-major, then gamma, as the model file lists them) held out on fold
+// i % folds.
+std::size_t gridCellCount(const TrainOptions& options);
+// The balanced accuracy of cells [first, last), the same numbers trainClassifier computes.
+std::vector<double> scoreGridCells(const io::FeatureTable& t, const TrainOptions& options, const std::string& file,
+                                   std::size_t first, std::size_t last, const io::ProgressCallback& progress = {});
 
 // model.yml / model.json (OpenCV FileStorage, format by extension), written atomically.
 void saveClassifier(const std::filesystem::path& path, const SvmClassifier& model);

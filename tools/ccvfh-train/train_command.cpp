@@ -6,6 +6,8 @@
 #include "io/feature_table.hpp"
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
+#include "io/shard.hpp"
+#include "learn/grid_cells.hpp"
 #include "learn/svm_classifier.hpp"
 #include "progress_bar.hpp"
 #include "tool_runner.hpp"
@@ -39,42 +41,67 @@ void logCrossValidation(const learn::SvmClassifier& m) {
   }
 }
 
+// The grid-search options, shared by training and `cells` (a cell part must be made with
+// exactly the options of the fit that reads it).
+struct TrainFlags {
+  learn::TrainOptions opt;
+  std::string features, kernel = "rbf", weights = "auto", expect_parameters;
+};
+
+void addTrainOptions(CLI::App& app, TrainFlags& f) {
+  learn::TrainOptions& opt = f.opt;
+  app.add_option("FEATURES.csv", f.features, "Labelled features (with its .json sidecar)")->required();
+  app.add_option("--seed", opt.seed, "Seed of the cross-validation folds")->capture_default_str();
+  app.add_option("--kernel", f.kernel, "rbf or linear")->capture_default_str();
+  app.add_option("--folds", opt.folds, "Cross-validation folds")->capture_default_str();
+  app.add_option("--c-grid", opt.c_grid, "C values tried, comma separated")->delimiter(',')->capture_default_str();
+  app.add_option("--gamma-grid", opt.gamma_grid, "RBF gamma values tried, in units of 1/dimension")
+      ->delimiter(',')->capture_default_str();
+  app.add_option("--class-weights", f.weights, "auto (n / (classes x n_c)) or none")->capture_default_str();
+  app.add_option("--jobs", opt.jobs, "Threads for the grid search (results do not depend on it)")
+      ->capture_default_str();
+  app.add_option("--expect-descriptor", opt.expect_descriptor, "Refuse features of another descriptor");
+  app.add_option("--expect-dimension", opt.expect_dimension, "Refuse features of another dimension");
+  app.add_option("--expect-parameters", f.expect_parameters, "Refuse other descriptor parameters (JSON or @FILE)");
+}
+
+learn::TrainOptions resolved(const TrainFlags& f) {
+  learn::TrainOptions opt = f.opt;
+  opt.kernel = learn::parseKernel(f.kernel);
+  if (f.weights != "auto" && f.weights != "none") throw io::InputError("--class-weights must be auto or none");
+  opt.class_weights = f.weights == "auto" ? learn::ClassWeights::Auto : learn::ClassWeights::None;
+  if (!f.expect_parameters.empty()) opt.expect_parameters = parseExpectedParameters(f.expect_parameters);
+  opt.check();
+  return opt;
+}
+
 }  // namespace
 
 int runTrain(int argc, char** argv) {
   CLI::App app{"Train the multi-class SVM on labelled features (seeded stratified k-fold grid search).\n"
                "Example: ccvfh-train train.csv --output model.yml --seed 1 --jobs 2\n"
-               "Split mode: ccvfh-train split FEATURES.csv --output-train train.csv --output-test test.csv",
+               "Split mode: ccvfh-train split FEATURES.csv --output-train train.csv --output-test test.csv\n"
+               "On a cluster: ccvfh-train cells train.csv --shard I/N --output cells-I.json, then\n"
+               "              ccvfh-train train.csv --cell-scores cells-*.json --output model.yml",
                "ccvfh-train"};
   addCommonOptions(app);
-  learn::TrainOptions opt;
-  std::string features, output, kernel = "rbf", weights = "auto", expect_parameters;
-  app.add_option("FEATURES.csv", features, "Labelled features (with its .json sidecar)")->required();
+  TrainFlags flags;
+  std::string output;
+  std::vector<std::filesystem::path> cell_parts;
+  addTrainOptions(app, flags);
   app.add_option("--output", output, "Model file (.yml/.yaml or .json)")->required();
-  app.add_option("--seed", opt.seed, "Seed of the cross-validation folds")->capture_default_str();
-  app.add_option("--kernel", kernel, "rbf or linear")->capture_default_str();
-  app.add_option("--folds", opt.folds, "Cross-validation folds")->capture_default_str();
-  app.add_option("--c-grid", opt.c_grid, "C values tried, comma separated")->delimiter(',')->capture_default_str();
-  app.add_option("--gamma-grid", opt.gamma_grid, "RBF gamma values tried, in units of 1/dimension")
-      ->delimiter(',')->capture_default_str();
-  app.add_option("--class-weights", weights, "auto (n / (classes x n_c)) or none")->capture_default_str();
-  app.add_option("--jobs", opt.jobs, "Threads for the grid search (results do not depend on it)")
-      ->capture_default_str();
-  app.add_option("--expect-descriptor", opt.expect_descriptor, "Refuse features of another descriptor");
-  app.add_option("--expect-dimension", opt.expect_dimension, "Refuse features of another dimension");
-  app.add_option("--expect-parameters", expect_parameters, "Refuse other descriptor parameters (JSON or @FILE)");
+  app.add_option("--cell-scores", cell_parts, "Grid-search scores from `ccvfh-train cells` parts (every cell once): "
+                                             "fit without running the grid search again");
   return runTool(app, argc, argv, [&] {
-    opt.kernel = learn::parseKernel(kernel);
-    if (weights != "auto" && weights != "none") throw io::InputError("--class-weights must be auto or none");
-    opt.class_weights = weights == "auto" ? learn::ClassWeights::Auto : learn::ClassWeights::None;
-    if (!expect_parameters.empty()) opt.expect_parameters = parseExpectedParameters(expect_parameters);
-    opt.check();
-    const io::FeatureTable table = io::readFeatureTable(features);
-    spdlog::info("{}: {} rows of {} ({} bins)", features, table.rows(), table.descriptor, table.dimension);
+    const learn::TrainOptions opt = resolved(flags);
+    const io::FeatureTable table = io::readFeatureTable(flags.features);
+    spdlog::info("{}: {} rows of {} ({} bins)", flags.features, table.rows(), table.descriptor, table.dimension);
+    std::vector<double> scores;
+    if (!cell_parts.empty()) scores = learn::readCellScores(cell_parts, table, opt);
     learn::SvmClassifier model;
     {
       ProgressBar bar("cross-validation");
-      model = learn::trainClassifier(table, opt, features, bar.callback());
+      model = learn::trainClassifier(table, opt, flags.features, bar.callback(), cell_parts.empty() ? nullptr : &scores);
     }
     for (std::size_t c = 0; c < model.classes.size(); ++c)
       spdlog::info("class {} {}: {} rows, weight {:g}", c, model.classes[c], model.class_counts[c],
@@ -83,6 +110,34 @@ int runTrain(int argc, char** argv) {
     learn::saveClassifier(output, model);
     spdlog::info("wrote {} ({} kernel, C={:g}, gamma={:g}, {} support vectors) in {:.2f} s", output,
                  learn::kernelName(model.kernel), model.c, model.gamma, model.svm->getSupportVectors().rows,
+                 elapsedSeconds());
+    return 0;
+  });
+}
+
+int runCells(int argc, char** argv) {
+  CLI::App app{"Score a slice of the grid search's (C, gamma, fold) cells into a part file, for a cluster job.\n"
+               "Example: ccvfh-train cells train.csv --shard 0/9 --seed 1 --output cells-0.json\n"
+               "Then:    ccvfh-train train.csv --seed 1 --cell-scores cells-*.json --output model.yml\n"
+               "--shard K/CELLS scores cell K alone (CELLS = C values x gamma values x folds, 27 by default)",
+               "ccvfh-train cells"};
+  addCommonOptions(app);
+  TrainFlags flags;
+  std::string output, shard;
+  addTrainOptions(app, flags);
+  app.add_option("--shard", shard, "I/N: the I-th of N contiguous slices of the cells (0-based)")->required();
+  app.add_option("--output", output, "Part file (JSON) with the cells' scores")->required();
+  return runTool(app, argc, argv, [&] {
+    const learn::TrainOptions opt = resolved(flags);
+    const io::Shard part = io::parseShard(shard);
+    const io::FeatureTable table = io::readFeatureTable(flags.features);
+    nlohmann::json j;
+    {
+      ProgressBar bar("cells");
+      j = learn::scoreCellPart(table, opt, flags.features, part, bar.callback());
+    }
+    io::writeJsonFile(output, j);
+    spdlog::info("wrote {} ({} of {} cells) in {:.2f} s", output, j["scores"].size(), j["cells"].get<std::size_t>(),
                  elapsedSeconds());
     return 0;
   });
