@@ -4,6 +4,10 @@
 # DATASET_DIR holds rgbd-dataset/<category>/<instance>/*.pcd: the real release
 # (make -f Makefile.datasets wrgbd-table1) or ccvfh-synth's stand-in. MANIFEST (default
 # data-manifests/wrgbd-table1.json) says which clouds are used and how they are split.
+# PART runs one part of it, as a cluster job does (scripts/slurm/table1.sh, docs/scale-out.md):
+#   select | describe | merge | cells | fit | compare; describe and cells are sharded: SHARDS=N
+#   slices per descriptor, TASK = descriptor x N + shard (default $SLURM_ARRAY_TASK_ID); merge and
+#   fit take TASK = the descriptor's index. Without PART, everything runs here, unsharded.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 PIPELINE_NAME=table1
@@ -11,26 +15,87 @@ source "$root/scripts/lib/pipeline.sh"
 [[ $# -ge 2 ]] || die "usage: scripts/table1.sh DATASET_DIR OUT_DIR [MANIFEST]"
 dataset=$1 out=$2 manifest=${3:-$root/data-manifests/wrgbd-table1.json}
 jobs=${JOBS:-$(nproc)}  # TRAIN_ARGS: extra ccvfh-train options, e.g. "--folds 2" for tiny sets
+descriptors=(cvfh color-cvfh)
 require_tools ccvfh-dataset ccvfh-describe ccvfh-train ccvfh-eval
 mkdir -p "$out"
 
 # The manifest's selection (which 840 clouds per category) as a folder of links in the
 # Washington layout, so that ccvfh-describe takes the labels from the folder names as usual.
-step "select clouds" "$out/selected" ccvfh-dataset select "$manifest" "$dataset" --output "$out/clouds.tsv" \
-  --link-into "$out/selected"
-train_per_class=$(ccvfh-dataset get "$manifest" split.train_per_category)
-seed=$(ccvfh-dataset get "$manifest" split.seed)
+select_clouds() {
+  step "select clouds" "$out/selected" ccvfh-dataset select "$manifest" "$dataset" --output "$out/clouds.tsv" \
+    --link-into "$out/selected"
+}
+seed() { ccvfh-dataset get "$manifest" split.seed; }
 
-for d in cvfh color-cvfh; do
+# describe D [I N]: the features of descriptor D, or shard I of N of them (a part to merge).
+describe() {
+  local d=$1 shard=${2:-} n=${3:-}
   mkdir -p "$out/$d"
-  step "describe $d" "$out/$d/features.csv" \
-    ccvfh-describe "$out/selected/rgbd-dataset" --descriptor "$d" --jobs "$jobs" --output "$out/$d/features.csv"
-  step "split $d" "$out/$d/test.csv" ccvfh-train split "$out/$d/features.csv" --train-per-class "$train_per_class" \
-    --seed "$seed" --output-train "$out/$d/train.csv" --output-test "$out/$d/test.csv"
-  step "train $d" "$out/$d/model.yml" ccvfh-train "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
+  if [[ -z $shard ]]; then
+    step "describe $d" "$out/$d/features.csv" \
+      ccvfh-describe "$out/selected/rgbd-dataset" --descriptor "$d" --jobs "$jobs" --output "$out/$d/features.csv"
+  else
+    mkdir -p "$out/$d/parts"
+    step "describe $d $shard/$n" "$out/$d/parts/features-$shard-of-$n.csv" ccvfh-describe -q "$out/selected/rgbd-dataset" \
+      --descriptor "$d" --jobs "$jobs" --shard "$shard/$n" --output "$out/$d/parts/features-$shard-of-$n.csv"
+  fi
+}
+split() {
+  local d=$1
+  step "split $d" "$out/$d/test.csv" ccvfh-train split "$out/$d/features.csv" \
+    --train-per-class "$(ccvfh-dataset get "$manifest" split.train_per_category)" \
+    --seed "$(seed)" --output-train "$out/$d/train.csv" --output-test "$out/$d/test.csv"
+}
+# merge D N: the N parts of D joined (refused, naming the shard, when one is missing), then split.
+merge() {
+  local d=$1 n=$2 parts=()
+  for ((i = 0; i < n; i++)); do parts+=("$out/$d/parts/features-$i-of-$n.csv"); done
+  step "merge $d" "$out/$d/features.csv" ccvfh-describe merge "${parts[@]}" --output "$out/$d/features.csv"
+  split "$d"
+}
+# train D: the grid search and the final fit in one process. cells D I N: shard I of N of the
+# grid search's cells. fit D N: the final fit from the N cell parts.
+train() {
+  local d=$1
+  step "train $d" "$out/$d/model.yml" ccvfh-train "$out/$d/train.csv" --seed "$(seed)" --jobs "$jobs" ${TRAIN_ARGS:-} \
     --expect-descriptor "$d" --output "$out/$d/model.yml"
+}
+cells() {
+  local d=$1 shard=$2 n=$3
+  mkdir -p "$out/$d/parts"
+  step "cells $d $shard/$n" "$out/$d/parts/cells-$shard-of-$n.json" ccvfh-train cells -q "$out/$d/train.csv" \
+    --seed "$(seed)" --jobs "$jobs" ${TRAIN_ARGS:-} --expect-descriptor "$d" --shard "$shard/$n" \
+    --output "$out/$d/parts/cells-$shard-of-$n.json"
+}
+fit() {
+  local d=$1 n=$2 parts=()
+  for ((i = 0; i < n; i++)); do parts+=("$out/$d/parts/cells-$i-of-$n.json"); done
+  step "fit $d" "$out/$d/model.yml" ccvfh-train "$out/$d/train.csv" --seed "$(seed)" ${TRAIN_ARGS:-} \
+    --expect-descriptor "$d" --cell-scores "${parts[@]}" --output "$out/$d/model.yml"
+  evaluate "$d"
+}
+evaluate() {
+  local d=$1
   step "evaluate $d" "$out/$d/eval" ccvfh-eval classify --model "$out/$d/model.yml" "$out/$d/test.csv" --output "$out/$d/eval"
-done
-step "compare" "$out/comparison" ccvfh-eval compare "$out/cvfh/eval/metrics.json" "$out/color-cvfh/eval/metrics.json" \
-  --names CVFH,Color-CVFH --paper table1 --paper-results "$root/data-manifests/paper-results.json" --output "$out/comparison"
-log "Table I: $out/comparison/comparison.md"
+}
+compare() {
+  step "compare" "$out/comparison" ccvfh-eval compare "$out/cvfh/eval/metrics.json" "$out/color-cvfh/eval/metrics.json" \
+    --names CVFH,Color-CVFH --paper table1 --paper-results "$root/data-manifests/paper-results.json" --output "$out/comparison"
+  log "Table I: $out/comparison/comparison.md"
+}
+
+case ${PART:-all} in
+  all)
+    select_clouds
+    for d in "${descriptors[@]}"; do describe "$d"; split "$d"; train "$d"; evaluate "$d"; done
+    compare ;;
+  select) select_clouds ;;
+  describe|cells)
+    task_shard "${#descriptors[@]}"
+    "$PART" "${descriptors[$task_group]}" "$task_index" "$SHARDS" ;;
+  merge|fit)
+    task_group "${#descriptors[@]}"
+    "$PART" "${descriptors[$task_group]}" "$SHARDS" ;;
+  compare) compare ;;
+  *) die "PART=$PART: expected select, describe, merge, cells, fit or compare" ;;
+esac

@@ -32,3 +32,21 @@ require_tools() {
     command -v "$t" >/dev/null || die "$t not found in $BIN (run scripts/build.sh first)"
   done
 }
+
+# For PART=... runs of a sharded pipeline (one cluster array task each). TASK (default
+# $SLURM_ARRAY_TASK_ID) numbers GROUPS x SHARDS tasks: task_group = TASK / SHARDS (which
+# descriptor, say), task_index = TASK % SHARDS (which shard of it).
+task_shard() {
+  local groups=$1 task=${TASK:-${SLURM_ARRAY_TASK_ID:-}}
+  [[ ${SHARDS:-} =~ ^[1-9][0-9]*$ ]] || die "PART=$PART needs SHARDS=N (N >= 1), not '${SHARDS:-}'"
+  [[ $task =~ ^[0-9]+$ ]] && (( task < groups * SHARDS )) \
+    || die "PART=$PART needs TASK (or SLURM_ARRAY_TASK_ID) in 0..$((groups * SHARDS - 1)), not '$task'"
+  task_group=$((task / SHARDS)) task_index=$((task % SHARDS))
+}
+task_group() {
+  local groups=$1 task=${TASK:-${SLURM_ARRAY_TASK_ID:-}}
+  [[ ${SHARDS:-} =~ ^[1-9][0-9]*$ ]] || die "PART=$PART needs SHARDS=N (N >= 1), not '${SHARDS:-}'"
+  [[ $task =~ ^[0-9]+$ ]] && (( task < groups )) \
+    || die "PART=$PART needs TASK (or SLURM_ARRAY_TASK_ID) in 0..$((groups - 1)), not '$task'"
+  task_group=$task
+}

@@ -95,9 +95,9 @@ int runTrain(int argc, char** argv) {
   return runTool(app, argc, argv, [&] {
     const learn::TrainOptions opt = resolved(flags);
     const io::FeatureTable table = io::readFeatureTable(flags.features);
-    spdlog::info("{}: {} rows of {} ({} bins)", flags.features, table.rows(), table.descriptor, table.dimension);
-    std::vector<double> scores;
+    std::vector<double> scores;  // read first: a bad part is the only line printed
     if (!cell_parts.empty()) scores = learn::readCellScores(cell_parts, table, opt);
+    spdlog::info("{}: {} rows of {} ({} bins)", flags.features, table.rows(), table.descriptor, table.dimension);
     learn::SvmClassifier model;
     {
       ProgressBar bar("cross-validation");
