@@ -46,10 +46,12 @@ split() {
     --train-per-class "$(ccvfh-dataset get "$manifest" split.train_per_category)" \
     --seed "$(seed)" --output-train "$out/$d/train.csv" --output-test "$out/$d/test.csv"
 }
-# merge D N: the N parts of D joined (refused, naming the shard, when one is missing), then split.
+# merge D N: the N parts of D joined, then split. Only the parts that exist are passed: the
+# merge itself then refuses, naming the shards that are missing.
 merge() {
-  local d=$1 n=$2 parts=()
-  for ((i = 0; i < n; i++)); do parts+=("$out/$d/parts/features-$i-of-$n.csv"); done
+  local d=$1 n=$2 parts=() p
+  for ((i = 0; i < n; i++)); do p=$out/$d/parts/features-$i-of-$n.csv; [[ -f $p ]] && parts+=("$p"); done
+  (( ${#parts[@]} > 0 )) || die "merge $d: none of the $n parts exists (every describe shard failed; see their logs)"
   step "merge $d" "$out/$d/features.csv" ccvfh-describe merge "${parts[@]}" --output "$out/$d/features.csv"
   split "$d"
 }
@@ -68,8 +70,9 @@ cells() {
     --output "$out/$d/parts/cells-$shard-of-$n.json"
 }
 fit() {
-  local d=$1 n=$2 parts=()
-  for ((i = 0; i < n; i++)); do parts+=("$out/$d/parts/cells-$i-of-$n.json"); done
+  local d=$1 n=$2 parts=() p
+  for ((i = 0; i < n; i++)); do p=$out/$d/parts/cells-$i-of-$n.json; [[ -f $p ]] && parts+=("$p"); done
+  (( ${#parts[@]} > 0 )) || die "fit $d: none of the $n cell parts exists (every cells shard failed; see their logs)"
   step "fit $d" "$out/$d/model.yml" ccvfh-train "$out/$d/train.csv" --seed "$(seed)" ${TRAIN_ARGS:-} \
     --expect-descriptor "$d" --cell-scores "${parts[@]}" --output "$out/$d/model.yml"
   evaluate "$d"

@@ -6,8 +6,12 @@
 #                                         exit 0 once the node is idle, 77 when the daemons cannot start
 #   scripts/slurm/cluster.sh stop DIR     shuts the cluster down and waits until no daemon is left
 # Then point every Slurm command at it: export SLURM_CONF=DIR/slurm.conf
-# Only loopback addresses are used; munged gets its own key and socket in DIR, so a system
-# munged (if any) is left alone.
+# CCVFH_CLUSTER_OWNER=PID: stop the cluster by itself once that process has ended (a test killed
+# by its timeout must not leave daemons behind).
+# Only loopback addresses are used. munged gets its own key and socket, so a system munged (if
+# any) is left alone. Sockets live in a short folder of their own under /tmp (named in
+# DIR/runtime.path): a Unix socket path must stay under 108 bytes, and the munge user must be
+# able to reach it even when DIR sits under a private folder.
 set -euo pipefail
 cmd=${1:-} dir=${2:-}
 [[ -n $cmd && -n $dir ]] || { echo "usage: scripts/slurm/cluster.sh start|stop DIR" >&2; exit 2; }
@@ -24,7 +28,9 @@ stop() {
   export SLURM_CONF=$dir/slurm.conf
   [[ -f $SLURM_CONF ]] && scontrol shutdown >/dev/null 2>&1 || true
   local f pid
-  for f in "$dir/d.pid" "$dir/ctld.pid" "$dir/munge/munged.pid"; do
+  local m=
+  [[ -f $dir/runtime.path ]] && m=$(cat "$dir/runtime.path")
+  for f in "$dir/d.pid" "$dir/ctld.pid" ${m:+"$m/key/munged.pid"}; do
     [[ -f $f ]] || continue
     pid=$(cat "$f")
     # scontrol shutdown ends both Slurm daemons; munged (and any straggler) gets a TERM, then a KILL.
@@ -32,6 +38,7 @@ stop() {
     wait_for 50 bash -c "! kill -0 $pid" || kill -9 "$pid" 2>/dev/null || true
     rm -f "$f"
   done
+  if [[ -n $m ]]; then rm -rf "$m"; rm -f "$dir/runtime.path"; fi
 }
 
 start() {
@@ -44,22 +51,27 @@ start() {
   mkdir -p "$dir"
   dir=$(cd "$dir" && pwd)
   stop  # a cluster left in this folder by a killed run
+  mkdir -p "$dir/ctld"
+  local m
+  m=$(mktemp -d /tmp/ccvfh-slurm.XXXXXX)
+  echo "$m" > "$dir/runtime.path"
+  mkdir -p "$m/d"
   # The key's folder is munge's alone; the socket's must be searchable by every user.
-  mkdir -p "$dir/ctld" "$dir/d" "$dir/munge" "$dir/munge-socket"
-  chown munge:munge "$dir/munge" "$dir/munge-socket"
-  chmod 0700 "$dir/munge"
-  chmod 0755 "$dir" "$dir/munge-socket"
-  [[ -f $dir/munge/munge.key ]] || runuser -u munge -- mungekey --create --keyfile="$dir/munge/munge.key"
-  chmod 0400 "$dir/munge/munge.key"
-  runuser -u munge -- munged --socket="$dir/munge-socket/munge.socket" --key-file="$dir/munge/munge.key" \
-    --pid-file="$dir/munge/munged.pid" --log-file="$dir/munge/munged.log" --seed-file="$dir/munge/munged.seed" \
-    || skip "munged did not start ($dir/munge/munged.log)"
+  mkdir -p "$m/key" "$m/socket"
+  chown munge:munge "$m/key" "$m/socket"
+  chmod 0755 "$m" "$m/socket"
+  chmod 0700 "$m/key"
+  runuser -u munge -- mungekey --create --keyfile="$m/key/munge.key"
+  chmod 0400 "$m/key/munge.key"
+  runuser -u munge -- munged --socket="$m/socket/munge.socket" --key-file="$m/key/munge.key" \
+    --pid-file="$m/key/munged.pid" --log-file="$m/key/munged.log" --seed-file="$m/key/munged.seed" 2>"$dir/munged.err" \
+    || { cat "$dir/munged.err" >&2; stop; skip "munged did not start"; }
   cat > "$dir/slurm.conf" <<CONF
 ClusterName=ccvfh-ci
 SlurmctldHost=localhost
 SlurmUser=root
 AuthType=auth/munge
-AuthInfo=socket=$dir/munge-socket/munge.socket
+AuthInfo=socket=$m/socket/munge.socket
 ProctrackType=proctrack/linuxproc
 TaskPlugin=task/none
 JobAcctGatherType=jobacct_gather/none
@@ -73,7 +85,7 @@ ReturnToService=2
 SchedulerParameters=batch_sched_delay=0,sched_min_interval=0
 MinJobAge=30
 StateSaveLocation=$dir/ctld
-SlurmdSpoolDir=$dir/d
+SlurmdSpoolDir=$m/d
 SlurmctldPidFile=$dir/ctld.pid
 SlurmdPidFile=$dir/d.pid
 SlurmctldLogFile=$dir/ctld.log
@@ -87,6 +99,11 @@ CONF
   slurmd -c -N localhost || { stop; skip "slurmd did not start ($dir/d.log)"; }
   wait_for 300 bash -c '[[ $(sinfo -h -n localhost -o %T) == idle ]]' \
     || { stop; skip "the node did not become idle in 30 s ($dir/d.log, $dir/ctld.log)"; }
+  if [[ -n ${CCVFH_CLUSTER_OWNER:-} ]]; then
+    owner=$CCVFH_CLUSTER_OWNER
+    (while kill -0 "$owner" 2>/dev/null; do sleep 1; done; stop) </dev/null >/dev/null 2>&1 &
+    disown
+  fi
   echo "cluster: up in $dir (export SLURM_CONF=$dir/slurm.conf)" >&2
 }
 

@@ -6,6 +6,7 @@
 #                           checkout must be on a file system every node sees at the same path
 #   CCVFH_SLURM_WAIT=1      wait for the last job and exit with its outcome (as --wait)
 #   CCVFH_SLURM_ARGS        extra sbatch options, e.g. "--account=lab --time=01:00:00"
+#   CCVFH_SLURM_TIMEOUT     with CCVFH_SLURM_WAIT: give up (and scancel) after this many seconds
 # A finished step is skipped inside its job, so resubmitting after a failure reruns only what
 # is missing.
 : "${CCVFH_SLURM_WIDTH:=4}"
@@ -37,7 +38,17 @@ submit() {
 wait_jobs() {
   local ids line id state file bad=0
   ids=$(IFS=,; echo "${slurm_jobs[*]}")
-  while [[ -n $(squeue -h -j "$ids" -o %i 2>/dev/null) ]]; do sleep 0.25; done
+  local queued stuck t0=$SECONDS
+  while queued=$(squeue -h -j "$ids" -o '%i %T %r' 2>/dev/null) && [[ -n $queued ]]; do
+    # A job that cannot start never leaves the queue by itself: held after a failed launch, or
+    # waiting for a dependency that can no longer be met.
+    stuck=$(grep -E 'launch failed|held|DependencyNeverSatisfied' <<<"$queued" | head -n 1 || true)
+    if [[ -n $stuck ]]; then scancel "${slurm_jobs[@]}"; die "job ${stuck%% *} cannot run (${stuck#* }): cancelled all; see slurmd's log"; fi
+    if [[ -n ${CCVFH_SLURM_TIMEOUT:-} ]] && (( SECONDS - t0 > CCVFH_SLURM_TIMEOUT )); then
+      scancel "${slurm_jobs[@]}"; die "jobs still queued after ${CCVFH_SLURM_TIMEOUT} s: cancelled"
+    fi
+    sleep 0.25
+  done
   while read -r line; do
     state=$(grep -oP 'JobState=\K\S+' <<<"$line")
     [[ $state == COMPLETED ]] && continue
