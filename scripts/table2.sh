@@ -5,6 +5,13 @@
 #   scripts/table2.sh TRAIN_DATASET_DIR SCENES_DIR OUT_DIR
 # SCENES_DIR holds scene_NNN.pcd, scene_NNN_labels.pcd and scene_NNN.json (ccvfh-synth scenes).
 # SEGMENT_METHOD (default ransac-euclidean, the paper's) chooses ccvfh-segment's method.
+# PART runs one part of it, as a cluster job does (scripts/slurm/table2.sh, docs/scale-out.md),
+# SHARDS=N slices each, TASK (default $SLURM_ARRAY_TASK_ID) picks the slice:
+#   segment          TASK = shard: segments and matches a slice of the scenes
+#   describe-train   TASK = descriptor x N + shard: a part of the training features
+#   describe-scenes  TASK = descriptor x N + shard: a part of the scene objects' features
+#   finish           merges the parts (naming any missing shard), then trains, scores, compares
+# Without PART, everything runs here, unsharded.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 PIPELINE_NAME=table2
@@ -12,53 +19,122 @@ source "$root/scripts/lib/pipeline.sh"
 [[ $# -eq 3 ]] || die "usage: scripts/table2.sh TRAIN_DATASET_DIR SCENES_DIR OUT_DIR"
 train_dir=$1 scenes=$2 out=$3
 jobs=${JOBS:-$(nproc)} method=${SEGMENT_METHOD:-ransac-euclidean} seed=${SEED:-1}
+descriptors=(cvfh color-cvfh)
 require_tools ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-dataset
 mkdir -p "$out/segments"
 
-for d in cvfh color-cvfh; do
-  mkdir -p "$out/$d"
-  step "describe training $d" "$out/$d/train.csv" \
-    ccvfh-describe "$train_dir/rgbd-dataset" --descriptor "$d" --jobs "$jobs" --output "$out/$d/train.csv"
-  step "train $d" "$out/$d/model.yml" ccvfh-train "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
-    --expect-descriptor "$d" --output "$out/$d/model.yml"
-done
-
-find "$scenes" -maxdepth 1 -name 'scene_*.pcd' ! -name '*_labels.pcd' | sort > "$out/scenes.txt"
+# Byte order (LC_ALL=C), as ccvfh-segment --shard sorts scene paths.
+find "$scenes" -maxdepth 1 -name 'scene_*.pcd' ! -name '*_labels.pcd' | LC_ALL=C sort > "$out/scenes.txt.$$"
+mv "$out/scenes.txt.$$" "$out/scenes.txt"  # a temporary of its own: cluster jobs write it at once
 [[ -s "$out/scenes.txt" ]] || die "$scenes: no scene_NNN.pcd files (make -f Makefile.datasets synth-table2)"
 mapfile -t scene_pcds < "$out/scenes.txt"
+mapfile -t seg_dirs < <(sed -e "s#.*/#$out/segments/#" -e 's#\.pcd$##' "$out/scenes.txt")
 # One ccvfh-segment call for all scenes (segments/<scene name>/ each; a single scene is written
-# into the folder itself, so it gets its name here), then each scene matched, $jobs at a time.
+# into the folder itself, so it gets its name here).
 seg_out="$out/segments"
 (( ${#scene_pcds[@]} > 1 )) || seg_out="$out/segments/$(basename "${scene_pcds[0]}" .pcd)"
-log "segmenting ${#scene_pcds[@]} scenes ($method)"
-step "segment ${#scene_pcds[@]} scenes" "$seg_out" ccvfh-segment -q "${scene_pcds[@]}" --jobs "$jobs" \
-  --method "$method" --seed "$seed" --output "$seg_out"
+
+# features LABEL OUTPUT INPUT...: ccvfh-describe INPUT... into OUTPUT; in a sharded part
+# (SHARD=I) only slice I of SHARDS, into OUTPUT's parts/ folder; with MERGE=1 the parts joined.
+features() {
+  local label=$1 output=$2 d=$3
+  shift 3
+  local part_dir
+  part_dir=$(dirname "$output")/parts name=$(basename "$output" .csv)
+  if [[ -n ${SHARD:-} ]]; then
+    mkdir -p "$part_dir"
+    step "$label $SHARD/$SHARDS" "$part_dir/$name-$SHARD-of-$SHARDS.csv" ccvfh-describe -q "$@" --descriptor "$d" \
+      --jobs "$jobs" --shard "$SHARD/$SHARDS" --output "$part_dir/$name-$SHARD-of-$SHARDS.csv"
+  elif [[ -n ${MERGE:-} ]]; then
+    local parts=() p
+    for ((i = 0; i < SHARDS; i++)); do p=$part_dir/$name-$i-of-$SHARDS.csv; [[ -f $p ]] && parts+=("$p"); done
+    (( ${#parts[@]} > 0 )) || die "$label: none of the $SHARDS parts exists (see the describe jobs' logs)"
+    step "merge $label" "$output" ccvfh-describe merge "${parts[@]}" --output "$output"
+  else
+    step "$label" "$output" ccvfh-describe "$@" --descriptor "$d" --jobs "$jobs" --output "$output"
+  fi
+}
+describe_train() { mkdir -p "$out/$1"; features "describe training $1" "$out/$1/train.csv" "$1" "$train_dir/rgbd-dataset"; }
+describe_scenes() { mkdir -p "$out/$1"; features "describe scene objects $1" "$out/$1/scene-objects.csv" "$1" "${seg_dirs[@]}"; }
+
+# segment [I N]: all scenes in one call, or slice I of N; then each scene of it matched. A
+# shard's step output is a stamp file of its own (the segments folder is shared), written once
+# its scenes are.
+segment() {
+  local mine
+  if [[ $# -eq 2 ]]; then
+    log "segmenting scenes $1/$2 of ${#scene_pcds[@]} ($method)"
+    step "segment scenes $1/$2" "$out/segments/shard-$1-of-$2" segment_shard "$out/segments/shard-$1-of-$2" \
+      ccvfh-segment -q "${scene_pcds[@]}" --shard "$1/$2" --jobs "$jobs" --method "$method" --seed "$seed" --output "$seg_out"
+    mine=$(sed -n "$(shard_lines "$1" "$2" "${#scene_pcds[@]}")p" "$out/scenes.txt")
+  else
+    log "segmenting ${#scene_pcds[@]} scenes ($method)"
+    step "segment ${#scene_pcds[@]} scenes" "$seg_out" ccvfh-segment -q "${scene_pcds[@]}" --jobs "$jobs" \
+      --method "$method" --seed "$seed" --output "$seg_out"
+    mine=$(cat "$out/scenes.txt")
+  fi
+  export -f match_scene step log die
+  export out scenes PIPELINE_NAME FORCE PATH
+  [[ -z $mine ]] || xargs -P "$jobs" -I{} bash -c 'match_scene "$1"' _ {} <<<"$mine"
+}
+segment_shard() {
+  local stamp=$1
+  shift
+  "$@"
+  echo "segmented" > "$stamp"
+}
+# sed's line range FIRST,LAST of shard I of N over COUNT lines (io::shardRange's slice).
+shard_lines() { local i=$1 n=$2 c=$3; echo "$((c * i / n + 1)),$((c * (i + 1) / n))"; }
 match_scene() {
   local pcd=$1 name
   name=$(basename "$pcd" .pcd)
   step "match $name" "$out/segments/$name.truth.csv" ccvfh-dataset -q label-segments "$out/segments/$name" \
     --truth "$scenes/${name}_labels.pcd" --scene-json "$scenes/$name.json" --output "$out/segments/$name.truth.csv"
 }
-export -f match_scene step log die
-export out scenes PIPELINE_NAME FORCE PATH
-xargs -P "$jobs" -I{} bash -c 'match_scene "$1"' _ {} < "$out/scenes.txt"
 
-mapfile -t seg_dirs < <(sed -e "s#.*/#$out/segments/#" -e 's#\.pcd$##' "$out/scenes.txt")
-pairs=()
-while read -r pcd; do
-  name=$(basename "$pcd" .pcd)
-  pairs+=(--truth "$scenes/${name}_labels.pcd" --labels "$out/segments/$name/labels.pcd")
-done < "$out/scenes.txt"
-step "score segmentation" "$out/segmentation.json" ccvfh-eval segmentation "${pairs[@]}" --output "$out/segmentation.json"
-
-for d in cvfh color-cvfh; do
-  mkdir -p "$out/$d"
-  step "describe scene objects $d" "$out/$d/scene-objects.csv" \
-    ccvfh-describe "${seg_dirs[@]}" --descriptor "$d" --jobs "$jobs" --output "$out/$d/scene-objects.csv"
+train() {
+  local d=$1
+  step "train $d" "$out/$d/model.yml" ccvfh-train "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
+    --expect-descriptor "$d" --output "$out/$d/model.yml"
+}
+score_segmentation() {
+  local pairs=() name
+  while read -r pcd; do
+    name=$(basename "$pcd" .pcd)
+    pairs+=(--truth "$scenes/${name}_labels.pcd" --labels "$out/segments/$name/labels.pcd")
+  done < "$out/scenes.txt"
+  step "score segmentation" "$out/segmentation.json" ccvfh-eval segmentation "${pairs[@]}" --output "$out/segmentation.json"
+}
+classify() {
+  local d=$1
   step "label scene objects $d" "$out/$d/test.csv" ccvfh-dataset relabel "$out/$d/scene-objects.csv" \
     --truth "${seg_dirs[@]/%/.truth.csv}" --output "$out/$d/test.csv"
   step "evaluate $d" "$out/$d/eval" ccvfh-eval classify --model "$out/$d/model.yml" "$out/$d/test.csv" --output "$out/$d/eval"
-done
-step "compare" "$out/comparison" ccvfh-eval compare "$out/cvfh/eval/metrics.json" "$out/color-cvfh/eval/metrics.json" \
-  --names CVFH,Color-CVFH --paper table2 --paper-results "$root/data-manifests/paper-results.json" --output "$out/comparison"
-log "Table II: $out/comparison/comparison.md"
+}
+compare() {
+  step "compare" "$out/comparison" ccvfh-eval compare "$out/cvfh/eval/metrics.json" "$out/color-cvfh/eval/metrics.json" \
+    --names CVFH,Color-CVFH --paper table2 --paper-results "$root/data-manifests/paper-results.json" --output "$out/comparison"
+  log "Table II: $out/comparison/comparison.md"
+}
+everything() {
+  for d in "${descriptors[@]}"; do describe_train "$d"; train "$d"; done
+  [[ -n ${MERGE:-} ]] || segment
+  score_segmentation
+  for d in "${descriptors[@]}"; do describe_scenes "$d"; classify "$d"; done
+  compare
+}
+
+case ${PART:-all} in
+  all) everything ;;
+  segment) task_shard 1; segment "$task_index" "$SHARDS" ;;
+  describe-train|describe-scenes)
+    task_shard "${#descriptors[@]}"
+    SHARD=$task_index "${PART/-/_}" "${descriptors[$task_group]}" ;;
+  finish)
+    [[ ${SHARDS:-} =~ ^[1-9][0-9]*$ ]] || die "PART=finish needs SHARDS=N"
+    for ((i = 0; i < SHARDS; i++)); do
+      [[ -f $out/segments/shard-$i-of-$SHARDS ]] || die "segment scenes $i/$SHARDS is missing (see its job's log)"
+    done
+    MERGE=1 everything ;;
+  *) die "PART=$PART: expected segment, describe-train, describe-scenes or finish" ;;
+esac

@@ -1,5 +1,6 @@
 #include "segment/scene_batch.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include "io/input_error.hpp"
@@ -25,6 +26,12 @@ std::vector<SceneJob> sceneJobs(const std::vector<fs::path>& scenes, const fs::p
     jobs.push_back({s, output / name, overlay.empty() ? fs::path() : output / name / overlay.filename()});
   }
   return jobs;
+}
+
+std::vector<SceneJob> shardJobs(std::vector<SceneJob> jobs, const io::Shard& shard) {
+  std::sort(jobs.begin(), jobs.end(), [](const SceneJob& a, const SceneJob& b) { return a.scene < b.scene; });
+  const auto [begin, end] = io::shardRange(jobs.size(), shard);
+  return {jobs.begin() + static_cast<std::ptrdiff_t>(begin), jobs.begin() + static_cast<std::ptrdiff_t>(end)};
 }
 
 void SceneBatchOptions::check() const {

@@ -8,6 +8,7 @@
 
 #include "io/cloud_io.hpp"
 #include "io/progress.hpp"
+#include "io/shard.hpp"
 #include "segment/segment_options.hpp"
 
 namespace ccvfh::segment {
@@ -23,6 +24,11 @@ struct SceneJob {
 // each folder. Two scenes with the same stem are an InputError (their folders would collide).
 std::vector<SceneJob> sceneJobs(const std::vector<std::filesystem::path>& scenes, const std::filesystem::path& output,
                                 const std::filesystem::path& overlay = {});
+
+// The jobs of shard `shard` (`--shard I/N`): a contiguous slice of the jobs sorted by scene path,
+// each keeping the output folder the whole list gives it, so that N calls write exactly what
+// one call writes. Scene names are unique already (sceneJobs), so no scene is in two slices.
+std::vector<SceneJob> shardJobs(std::vector<SceneJob> jobs, const io::Shard& shard);
 
 struct SceneBatchOptions {
   std::size_t jobs = 1;      // worker threads; every output is the same for any value

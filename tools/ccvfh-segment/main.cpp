@@ -1,5 +1,7 @@
 // ccvfh-segment: support plane(s) out, one PCD per object above it, labels.pcd and segments.json;
 // for one scene or many (one sub-folder each).
+#include <optional>
+
 #include <spdlog/spdlog.h>
 
 #include "io/input_error.hpp"
@@ -16,7 +18,7 @@ int main(int argc, char** argv) {
                "ccvfh-segment"};
   ccvfh::tools::addCommonOptions(app);
   std::vector<std::filesystem::path> scenes;
-  std::string output, overlay;
+  std::string output, overlay, shard;
   app.add_option("SCENE", scenes, "scene PCDs (organised or not, NaNs allowed) or colour PNG/JPEGs of RGB-D pairs")
       ->required();
   app.add_option("--output", output, "output folder: object_NNN.pcd, labels.pcd, segments.json; with several scenes "
@@ -25,6 +27,8 @@ int main(int argc, char** argv) {
                                        "several scenes, a PNG of this file name in each scene's folder");
   ccvfh::segment::SceneBatchOptions batch;
   app.add_option("--jobs", batch.jobs, "scenes segmented at once (outputs are the same for any value)")->capture_default_str();
+  app.add_option("--shard", shard, "I/N: segment only the I-th of N contiguous slices of the scenes sorted by path "
+                                   "(0-based), into the folders the whole list gets");
   app.add_flag("--strict", batch.strict, "with several scenes, stop (exit 2) at a bad one instead of skipping it");
   ccvfh::segment::SegmentOptions opt;
   ccvfh::tools::addSegmentOptions(app, opt);
@@ -33,8 +37,10 @@ int main(int argc, char** argv) {
   return ccvfh::tools::runTool(app, argc, argv, [&] {
     batch.load = rgbd.resolved();
     batch.tool = "ccvfh-segment " CCVFH_VERSION;
-    const auto jobs = ccvfh::segment::sceneJobs(scenes, output, overlay);
+    const auto part = shard.empty() ? std::optional<ccvfh::io::Shard>() : ccvfh::io::parseShard(shard);
+    auto jobs = ccvfh::segment::sceneJobs(scenes, output, overlay);
     if (jobs.size() > 1 && !rgbd.depth.empty()) throw ccvfh::io::InputError("--depth names one depth image: give one scene");
+    if (part) jobs = ccvfh::segment::shardJobs(std::move(jobs), *part);
     ccvfh::tools::ProgressBar bar("segment");
     const auto outcomes = ccvfh::segment::segmentScenes(jobs, opt, batch, jobs.size() > 1 ? bar.callback() : nullptr);
     bar.finish();

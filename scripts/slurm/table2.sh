@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Table II on a Slurm cluster: scripts/table2.sh's parts as jobs, sharded, with --dependency.
+#   scripts/slurm/table2.sh TRAIN_DATASET_DIR SCENES_DIR OUT_DIR
+# Same arguments, same outputs (byte for byte) as scripts/table2.sh; settings (partition, array
+# width, work folder, waiting) in scripts/slurm/submit.sh. docs/scale-out.md.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+PIPELINE_NAME=slurm-table2
+source "$root/scripts/lib/pipeline.sh"
+[[ $# -eq 3 ]] || die "usage: scripts/slurm/table2.sh TRAIN_DATASET_DIR SCENES_DIR OUT_DIR"
+work=${CCVFH_SLURM_WORK:-$3/slurm}
+mkdir -p "$3" "$work"
+source "$root/scripts/slurm/submit.sh"
+w=$CCVFH_SLURM_WIDTH run=("$root/scripts/table2.sh" "$@")
+
+# The scenes' segmentation and the training features need nothing else; the scene objects need
+# every scene segmented. finish runs after any outcome, so that it names a failed shard.
+submit segment "$w" "" PART=segment SHARDS="$w" -- "${run[@]}"; segment=$job
+submit describe-train $((2 * w)) "" PART=describe-train SHARDS="$w" -- "${run[@]}"; train=$job
+submit describe-scenes $((2 * w)) "afterok:$segment" PART=describe-scenes SHARDS="$w" -- "${run[@]}"
+submit finish 1 "afterany:$train:$job" PART=finish SHARDS="$w" -- "${run[@]}"
+echo "${slurm_jobs[*]}"
+if [[ ${CCVFH_SLURM_WAIT:-} == 1 ]]; then
+  wait_jobs
+  log "Table II: $3/comparison/comparison.md"
+fi
