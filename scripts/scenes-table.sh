@@ -10,6 +10,12 @@
 #   CV_BLOCK=10                          blocked cross-validation on the training frames: each run of
 #                                        CV_BLOCK consecutive frames is held out in turn (0: none)
 #   JOBS, SEED, SEGMENT_METHOD (default organized), SEGMENT_ARGS, DESCRIBE_ARGS, TRAIN_ARGS, CAMERA (JSON)
+# PART runs one part of it, as a cluster job does (scripts/slurm/scenes-table.sh, docs/scale-out.md),
+# SHARDS=N slices each, TASK (default $SLURM_ARRAY_TASK_ID) picks the slice:
+#   segment    TASK = shard: segments a slice of the frames (sorted by path) and matches them
+#   describe   TASK = descriptor x N + shard: a part of the matched objects' features
+#   finish     merges the parts (naming any missing shard), then trains, scores, compares
+# Without PART, everything runs here, unsharded.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 PIPELINE_NAME=scenes-table
@@ -26,7 +32,8 @@ mkdir -p "$out/segments"
 
 # "<frame number> <colour image>" for every colour image with a frame number, by frame number.
 find "$frames_dir" -maxdepth 1 -name '*.png' ! -name '*_depth.png' | sed -n 's#^\(.*_\([0-9][0-9]*\)\.png\)$#\2 \1#p' \
-  | sort -n > "$out/frames.txt"
+  | sort -n > "$out/frames.txt.$$"
+mv "$out/frames.txt.$$" "$out/frames.txt"  # a temporary of its own: cluster jobs write it at once
 [[ -s "$out/frames.txt" ]] || die "$frames_dir: no <place>_<video>_<N>.png frames"
 nframes=$(wc -l < "$out/frames.txt")
 first=$(head -1 "$out/frames.txt" | cut -d' ' -f1) last=$(tail -1 "$out/frames.txt" | cut -d' ' -f1)
@@ -47,23 +54,36 @@ fi
 log "$nframes frames; training frames $train_range (${#train_frames[@]}), test frames $test_range (${#test_frames[@]})"
 
 # One ccvfh-segment call for every frame (segments/<frame file stem>/ each), then each frame's
-# segments matched to its boxes, $jobs at a time.
+# segments matched to its boxes, $jobs at a time. segment_frames I N: slice I of N of the frames
+# sorted by path (as ccvfh-segment --shard slices them); its step output is a stamp of its own.
 mapfile -t pngs < <(cut -d' ' -f2- "$out/frames.txt")
 seg_out="$out/segments/all"  # a single scene is written into the folder itself: give it its name
 (( nframes > 1 )) || seg_out="$out/segments/all/$(basename "${pngs[0]}" .png)"
-step "segment $nframes frames" "$seg_out" ccvfh-segment -q "${pngs[@]}" --jobs "$jobs" --method "$method" \
-  --seed "$seed" "${camera_args[@]}" ${SEGMENT_ARGS:-} --output "$seg_out"
+segment_frames() {
+  local mine=$out/frames.txt
+  if [[ $# -eq 2 ]]; then
+    step "segment frames $1/$2" "$out/segments/shard-$1-of-$2" write_stamp "$out/segments/shard-$1-of-$2" \
+      ccvfh-segment -q "${pngs[@]}" --shard "$1/$2" --jobs "$jobs" --method "$method" --seed "$seed" "${camera_args[@]}" \
+      ${SEGMENT_ARGS:-} --output "$seg_out"
+    mine=$out/segments/shard-$1-of-$2.frames
+    LC_ALL=C sort -k2 "$out/frames.txt" | sed -n "$((nframes * $1 / $2 + 1)),$((nframes * ($1 + 1) / $2))p" > "$mine"
+  else
+    step "segment $nframes frames" "$seg_out" ccvfh-segment -q "${pngs[@]}" --jobs "$jobs" --method "$method" \
+      --seed "$seed" "${camera_args[@]}" ${SEGMENT_ARGS:-} --output "$seg_out"
+  fi
+  export -f match_frame step log die
+  export out mat PIPELINE_NAME FORCE PATH
+  # One line per frame, "N path": the path may hold spaces, so it is the rest of the line.
+  while read -r n png; do printf '%s\0%s\0' "$n" "$png"; done < "$mine" \
+    | xargs -0 -r -n2 -P "$jobs" bash -c 'match_frame "$1" "$2"' _
+}
+write_stamp() { local stamp=$1; shift; "$@"; echo "done" > "$stamp"; }
 match_frame() {
   local n=$1 png=$2 dir
   dir="$out/segments/all/$(basename "$png" .png)"
   step "match frame $n" "$out/segments/$n.truth.csv" ccvfh-dataset -q label-boxes "$dir" --boxes "$mat" \
     --frame "$n" --output "$out/segments/$n.truth.csv"
 }
-export -f match_frame step log die
-export out mat PIPELINE_NAME FORCE PATH
-# One line per frame, "N path": the path may hold spaces, so it is the rest of the line.
-while read -r n png; do printf '%s\0%s\0' "$n" "$png"; done < "$out/frames.txt" \
-  | xargs -0 -n2 -P "$jobs" bash -c 'match_frame "$1" "$2"' _
 
 declare -A stem_of
 while read -r n png; do stem_of[$n]=$(basename "$png" .png); done < "$out/frames.txt"
@@ -72,73 +92,94 @@ truth_of() { local n; for n in "$@"; do printf '%s\n' "$out/segments/$n.truth.cs
 mapfile -t all_dirs < <(cut -d' ' -f1 "$out/frames.txt" | while read -r n; do seg_dirs "$n"; done)
 mapfile -t all_truth < <(cut -d' ' -f1 "$out/frames.txt" | while read -r n; do truth_of "$n"; done)
 
-held_out=$(( ${#test_frames[@]} > 0 ))
-mapfile -t test_dirs < <(seg_dirs "${test_frames[@]}")
-mapfile -t train_dirs < <(seg_dirs "${train_frames[@]}")
-if (( held_out )); then
-  step "detection, test frames" "$out/detection.json" ccvfh-eval -q detection --boxes "$mat" "${test_dirs[@]}" \
-    --output "$out/detection.json"
-fi
-step "detection, training frames" "$out/detection-train.json" ccvfh-eval -q detection --boxes "$mat" "${train_dirs[@]}" \
-  --output "$out/detection-train.json"
-
-# labelled SET FEATURES FRAME...: the rows of FEATURES whose segment matched a box in one of the frames.
-labelled() {
-  local set=$1 features=$2 truth; shift 2
-  mapfile -t truth < <(truth_of "$@")
-  step "label $set" "$set" ccvfh-dataset -q relabel "$features" --truth "${truth[@]}" --output "$set"
+# describe D: the matched objects' features (in a sharded part, slice $SHARD of them).
+describe() {
+  mkdir -p "$out/$1"
+  describe_step "describe $1" "$out/$1/objects.csv" "$1" -q "${all_dirs[@]}" --matched "${all_truth[@]}" \
+    "${camera_args[@]}" ${DESCRIBE_ARGS:-}
 }
 
-for d in cvfh color-cvfh; do
-  mkdir -p "$out/$d"
-  step "describe $d" "$out/$d/objects.csv" ccvfh-describe -q "${all_dirs[@]}" --matched "${all_truth[@]}" \
-    --descriptor "$d" --jobs "$jobs" "${camera_args[@]}" ${DESCRIBE_ARGS:-} --output "$out/$d/objects.csv"
-  labelled "$out/$d/train.csv" "$out/$d/objects.csv" "${train_frames[@]}"
-  step "train $d" "$out/$d/model.yml" ccvfh-train -q "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
-    --expect-descriptor "$d" --output "$out/$d/model.yml"
+finish() {
+  held_out=$(( ${#test_frames[@]} > 0 ))
+  mapfile -t test_dirs < <(seg_dirs "${test_frames[@]}")
+  mapfile -t train_dirs < <(seg_dirs "${train_frames[@]}")
   if (( held_out )); then
-    labelled "$out/$d/test.csv" "$out/$d/objects.csv" "${test_frames[@]}"
-    step "evaluate $d" "$out/$d/eval" ccvfh-eval -q classify --model "$out/$d/model.yml" "$out/$d/test.csv" --output "$out/$d/eval"
+    step "detection, test frames" "$out/detection.json" ccvfh-eval -q detection --boxes "$mat" "${test_dirs[@]}" \
+      --output "$out/detection.json"
   fi
+  step "detection, training frames" "$out/detection-train.json" ccvfh-eval -q detection --boxes "$mat" "${train_dirs[@]}" \
+    --output "$out/detection-train.json"
 
-  # Blocked cross-validation on the training frames: consecutive frames see the table from almost
-  # the same place, so a random split would test on near-copies of training views.
-  (( cv_block > 0 )) || continue
-  folds=()
-  for (( b = 0; b * cv_block < ${#train_frames[@]}; b++ )); do
-    held=("${train_frames[@]:b * cv_block:cv_block}")
-    rest=("${train_frames[@]:0:b * cv_block}" "${train_frames[@]:(b + 1) * cv_block}")
-    f="$out/$d/cv/fold$b"
-    mkdir -p "$f"
-    labelled "$f/train.csv" "$out/$d/objects.csv" "${rest[@]}"
-    labelled "$f/test.csv" "$out/$d/objects.csv" "${held[@]}"
-    step "train $d fold $b" "$f/model.yml" ccvfh-train -q "$f/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
-      --expect-descriptor "$d" --output "$f/model.yml"
-    step "evaluate $d fold $b" "$f/eval" ccvfh-eval -q classify --model "$f/model.yml" "$f/test.csv" --output "$f/eval"
-    folds+=("$f/eval/predictions.csv")
+  # labelled SET FEATURES FRAME...: the rows of FEATURES whose segment matched a box in one of the frames.
+  labelled() {
+    local set=$1 features=$2 truth; shift 2
+    mapfile -t truth < <(truth_of "$@")
+    step "label $set" "$set" ccvfh-dataset -q relabel "$features" --truth "${truth[@]}" --output "$set"
+  }
+
+  for d in "${descriptors[@]}"; do
+    describe "$d"
+    labelled "$out/$d/train.csv" "$out/$d/objects.csv" "${train_frames[@]}"
+    step "train $d" "$out/$d/model.yml" ccvfh-train -q "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
+      --expect-descriptor "$d" --output "$out/$d/model.yml"
+    if (( held_out )); then
+      labelled "$out/$d/test.csv" "$out/$d/objects.csv" "${test_frames[@]}"
+      step "evaluate $d" "$out/$d/eval" ccvfh-eval -q classify --model "$out/$d/model.yml" "$out/$d/test.csv" --output "$out/$d/eval"
+    fi
+
+    # Blocked cross-validation on the training frames: consecutive frames see the table from almost
+    # the same place, so a random split would test on near-copies of training views.
+    (( cv_block > 0 )) || continue
+    folds=()
+    for (( b = 0; b * cv_block < ${#train_frames[@]}; b++ )); do
+      held=("${train_frames[@]:b * cv_block:cv_block}")
+      rest=("${train_frames[@]:0:b * cv_block}" "${train_frames[@]:(b + 1) * cv_block}")
+      f="$out/$d/cv/fold$b"
+      mkdir -p "$f"
+      labelled "$f/train.csv" "$out/$d/objects.csv" "${rest[@]}"
+      labelled "$f/test.csv" "$out/$d/objects.csv" "${held[@]}"
+      step "train $d fold $b" "$f/model.yml" ccvfh-train -q "$f/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
+        --expect-descriptor "$d" --output "$f/model.yml"
+      step "evaluate $d fold $b" "$f/eval" ccvfh-eval -q classify --model "$f/model.yml" "$f/test.csv" --output "$f/eval"
+      folds+=("$f/eval/predictions.csv")
+    done
+    step "score $d cross-validation" "$out/$d/cv/eval" ccvfh-eval -q score "${folds[@]}" --descriptor "$d" \
+      --output "$out/$d/cv/eval"
   done
-  step "score $d cross-validation" "$out/$d/cv/eval" ccvfh-eval -q score "${folds[@]}" --descriptor "$d" \
-    --output "$out/$d/cv/eval"
-done
 
-if (( held_out )); then
-  step "compare" "$out/comparison" ccvfh-eval -q compare "$out/cvfh/eval/metrics.json" "$out/color-cvfh/eval/metrics.json" \
-    --names CVFH,Color-CVFH --output "$out/comparison"
-fi
-if (( cv_block > 0 )); then
-  step "compare cross-validation" "$out/comparison-cv" ccvfh-eval -q compare "$out/cvfh/cv/eval/metrics.json" \
-    "$out/color-cvfh/cv/eval/metrics.json" --names CVFH,Color-CVFH --output "$out/comparison-cv"
-fi
-# One frame with each object's predicted class on it: the middle test frame, classified by the
-# model; without test frames, the middle training frame, classified by the fold that held it out.
-if (( held_out )); then
-  shown=${test_frames[$(( ${#test_frames[@]} / 2 ))]} predictions="$out/color-cvfh/eval/predictions.csv"
-elif (( cv_block > 0 )); then
-  i=$(( ${#train_frames[@]} / 2 ))
-  shown=${train_frames[$i]} predictions="$out/color-cvfh/cv/fold$(( i / cv_block ))/eval/predictions.csv"
-fi
-if [[ -n "${shown:-}" ]]; then
-  step "overlay frame $shown" "$out/overlay-frame$shown.png" ccvfh-eval -q overlay "$out/segments/all/${stem_of[$shown]}" \
-    --predictions "$predictions" --output "$out/overlay-frame$shown.png"
-fi
-log "real scenes: $out/comparison/comparison.md (held-out), $out/comparison-cv/comparison.md (cross-validation), $out/detection.json"
+  if (( held_out )); then
+    step "compare" "$out/comparison" ccvfh-eval -q compare "$out/cvfh/eval/metrics.json" "$out/color-cvfh/eval/metrics.json" \
+      --names CVFH,Color-CVFH --output "$out/comparison"
+  fi
+  if (( cv_block > 0 )); then
+    step "compare cross-validation" "$out/comparison-cv" ccvfh-eval -q compare "$out/cvfh/cv/eval/metrics.json" \
+      "$out/color-cvfh/cv/eval/metrics.json" --names CVFH,Color-CVFH --output "$out/comparison-cv"
+  fi
+  # One frame with each object's predicted class on it: the middle test frame, classified by the
+  # model; without test frames, the middle training frame, classified by the fold that held it out.
+  if (( held_out )); then
+    shown=${test_frames[$(( ${#test_frames[@]} / 2 ))]} predictions="$out/color-cvfh/eval/predictions.csv"
+  elif (( cv_block > 0 )); then
+    i=$(( ${#train_frames[@]} / 2 ))
+    shown=${train_frames[$i]} predictions="$out/color-cvfh/cv/fold$(( i / cv_block ))/eval/predictions.csv"
+  fi
+  if [[ -n "${shown:-}" ]]; then
+    step "overlay frame $shown" "$out/overlay-frame$shown.png" ccvfh-eval -q overlay "$out/segments/all/${stem_of[$shown]}" \
+      --predictions "$predictions" --output "$out/overlay-frame$shown.png"
+  fi
+  log "real scenes: $out/comparison/comparison.md (held-out), $out/comparison-cv/comparison.md (cross-validation), $out/detection.json"
+}
+
+descriptors=(cvfh color-cvfh)
+case ${PART:-all} in
+  all) segment_frames; finish ;;
+  segment) task_shard 1; segment_frames "$task_index" "$SHARDS" ;;
+  describe) task_shard "${#descriptors[@]}"; SHARD=$task_index describe "${descriptors[$task_group]}" ;;
+  finish)
+    [[ ${SHARDS:-} =~ ^[1-9][0-9]*$ ]] || die "PART=finish needs SHARDS=N"
+    for ((i = 0; i < SHARDS; i++)); do
+      [[ -f $out/segments/shard-$i-of-$SHARDS ]] || die "segment frames $i/$SHARDS is missing (see its job's log)"
+    done
+    MERGE=1 finish ;;
+  *) die "PART=$PART: expected segment, describe or finish" ;;
+esac

@@ -27,18 +27,10 @@ select_clouds() {
 }
 seed() { ccvfh-dataset get "$manifest" split.seed; }
 
-# describe D [I N]: the features of descriptor D, or shard I of N of them (a part to merge).
+# describe D: the features of descriptor D (in a sharded part, slice $SHARD of them).
 describe() {
-  local d=$1 shard=${2:-} n=${3:-}
-  mkdir -p "$out/$d"
-  if [[ -z $shard ]]; then
-    step "describe $d" "$out/$d/features.csv" \
-      ccvfh-describe "$out/selected/rgbd-dataset" --descriptor "$d" --jobs "$jobs" --output "$out/$d/features.csv"
-  else
-    mkdir -p "$out/$d/parts"
-    step "describe $d $shard/$n" "$out/$d/parts/features-$shard-of-$n.csv" ccvfh-describe -q "$out/selected/rgbd-dataset" \
-      --descriptor "$d" --jobs "$jobs" --shard "$shard/$n" --output "$out/$d/parts/features-$shard-of-$n.csv"
-  fi
+  mkdir -p "$out/$1"
+  describe_step "describe $1" "$out/$1/features.csv" "$1" "$out/selected/rgbd-dataset"
 }
 split() {
   local d=$1
@@ -46,15 +38,8 @@ split() {
     --train-per-class "$(ccvfh-dataset get "$manifest" split.train_per_category)" \
     --seed "$(seed)" --output-train "$out/$d/train.csv" --output-test "$out/$d/test.csv"
 }
-# merge D N: the N parts of D joined, then split. Only the parts that exist are passed: the
-# merge itself then refuses, naming the shards that are missing.
-merge() {
-  local d=$1 n=$2 parts=() p
-  for ((i = 0; i < n; i++)); do p=$out/$d/parts/features-$i-of-$n.csv; [[ -f $p ]] && parts+=("$p"); done
-  (( ${#parts[@]} > 0 )) || die "merge $d: none of the $n parts exists (every describe shard failed; see their logs)"
-  step "merge $d" "$out/$d/features.csv" ccvfh-describe merge "${parts[@]}" --output "$out/$d/features.csv"
-  split "$d"
-}
+# merge D: the $SHARDS parts of D joined (the merge names any missing shard), then split.
+merge() { MERGE=1 describe "$1"; split "$1"; }
 # train D: the grid search and the final fit in one process. cells D I N: shard I of N of the
 # grid search's cells. fit D N: the final fit from the N cell parts.
 train() {
@@ -93,9 +78,12 @@ case ${PART:-all} in
     for d in "${descriptors[@]}"; do describe "$d"; split "$d"; train "$d"; evaluate "$d"; done
     compare ;;
   select) select_clouds ;;
-  describe|cells)
+  describe)
     task_shard "${#descriptors[@]}"
-    "$PART" "${descriptors[$task_group]}" "$task_index" "$SHARDS" ;;
+    SHARD=$task_index describe "${descriptors[$task_group]}" ;;
+  cells)
+    task_shard "${#descriptors[@]}"
+    cells "${descriptors[$task_group]}" "$task_index" "$SHARDS" ;;
   merge|fit)
     task_group "${#descriptors[@]}"
     "$PART" "${descriptors[$task_group]}" "$SHARDS" ;;

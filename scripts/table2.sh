@@ -34,28 +34,8 @@ mapfile -t seg_dirs < <(sed -e "s#.*/#$out/segments/#" -e 's#\.pcd$##' "$out/sce
 seg_out="$out/segments"
 (( ${#scene_pcds[@]} > 1 )) || seg_out="$out/segments/$(basename "${scene_pcds[0]}" .pcd)"
 
-# features LABEL OUTPUT INPUT...: ccvfh-describe INPUT... into OUTPUT; in a sharded part
-# (SHARD=I) only slice I of SHARDS, into OUTPUT's parts/ folder; with MERGE=1 the parts joined.
-features() {
-  local label=$1 output=$2 d=$3
-  shift 3
-  local part_dir
-  part_dir=$(dirname "$output")/parts name=$(basename "$output" .csv)
-  if [[ -n ${SHARD:-} ]]; then
-    mkdir -p "$part_dir"
-    step "$label $SHARD/$SHARDS" "$part_dir/$name-$SHARD-of-$SHARDS.csv" ccvfh-describe -q "$@" --descriptor "$d" \
-      --jobs "$jobs" --shard "$SHARD/$SHARDS" --output "$part_dir/$name-$SHARD-of-$SHARDS.csv"
-  elif [[ -n ${MERGE:-} ]]; then
-    local parts=() p
-    for ((i = 0; i < SHARDS; i++)); do p=$part_dir/$name-$i-of-$SHARDS.csv; [[ -f $p ]] && parts+=("$p"); done
-    (( ${#parts[@]} > 0 )) || die "$label: none of the $SHARDS parts exists (see the describe jobs' logs)"
-    step "merge $label" "$output" ccvfh-describe merge "${parts[@]}" --output "$output"
-  else
-    step "$label" "$output" ccvfh-describe "$@" --descriptor "$d" --jobs "$jobs" --output "$output"
-  fi
-}
-describe_train() { mkdir -p "$out/$1"; features "describe training $1" "$out/$1/train.csv" "$1" "$train_dir/rgbd-dataset"; }
-describe_scenes() { mkdir -p "$out/$1"; features "describe scene objects $1" "$out/$1/scene-objects.csv" "$1" "${seg_dirs[@]}"; }
+describe_train() { mkdir -p "$out/$1"; describe_step "describe training $1" "$out/$1/train.csv" "$1" "$train_dir/rgbd-dataset"; }
+describe_scenes() { mkdir -p "$out/$1"; describe_step "describe scene objects $1" "$out/$1/scene-objects.csv" "$1" "${seg_dirs[@]}"; }
 
 # segment [I N]: all scenes in one call, or slice I of N; then each scene of it matched. A
 # shard's step output is a stamp file of its own (the segments folder is shared), written once

@@ -50,3 +50,26 @@ task_group() {
     || die "PART=$PART needs TASK (or SLURM_ARRAY_TASK_ID) in 0..$((groups - 1)), not '$task'"
   task_group=$task
 }
+
+# describe_step LABEL OUTPUT DESCRIPTOR ARG...: `ccvfh-describe ARG... --descriptor DESCRIPTOR`
+# into OUTPUT, as a step ($jobs threads). In a sharded part (SHARD=I of SHARDS=N) only slice I,
+# into OUTPUT's parts/ folder; with MERGE=1 those parts joined into OUTPUT. Only the parts that
+# exist are passed to the merge, which then names the shards that are missing.
+describe_step() {
+  local label=$1 output=$2 d=$3
+  shift 3
+  local parts_dir name
+  parts_dir=$(dirname "$output")/parts name=$(basename "$output" .csv)
+  if [[ -n ${SHARD:-} ]]; then
+    mkdir -p "$parts_dir"
+    step "$label $SHARD/$SHARDS" "$parts_dir/$name-$SHARD-of-$SHARDS.csv" ccvfh-describe -q "$@" --descriptor "$d" \
+      --jobs "$jobs" --shard "$SHARD/$SHARDS" --output "$parts_dir/$name-$SHARD-of-$SHARDS.csv"
+  elif [[ -n ${MERGE:-} ]]; then
+    local parts=() p i
+    for ((i = 0; i < SHARDS; i++)); do p=$parts_dir/$name-$i-of-$SHARDS.csv; [[ -f $p ]] && parts+=("$p"); done
+    (( ${#parts[@]} > 0 )) || die "$label: none of its $SHARDS parts exists (every describe shard failed; see their logs)"
+    step "merge $label" "$output" ccvfh-describe merge "${parts[@]}" --output "$output"
+  else
+    step "$label" "$output" ccvfh-describe "$@" --descriptor "$d" --jobs "$jobs" --output "$output"
+  fi
+}

@@ -66,9 +66,17 @@ start() {
   runuser -u munge -- munged --socket="$m/socket/munge.socket" --key-file="$m/key/munge.key" \
     --pid-file="$m/key/munged.pid" --log-file="$m/key/munged.log" --seed-file="$m/key/munged.seed" 2>"$dir/munged.err" \
     || { cat "$dir/munged.err" >&2; stop; skip "munged did not start"; }
+  # Two free loopback ports: a system Slurm, or a second test cluster, may hold the default ones.
+  local ports=() port
+  for ((port = 20000 + RANDOM % 20000; ${#ports[@]} < 2 && port < 65000; port++)); do
+    (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null || ports+=("$port")
+  done
+  (( ${#ports[@]} == 2 )) || { stop; skip "no free loopback port"; }
   cat > "$dir/slurm.conf" <<CONF
 ClusterName=ccvfh-ci
 SlurmctldHost=localhost
+SlurmctldPort=${ports[0]}
+SlurmdPort=${ports[1]}
 SlurmUser=root
 AuthType=auth/munge
 AuthInfo=socket=$m/socket/munge.socket

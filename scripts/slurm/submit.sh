@@ -9,10 +9,23 @@
 #   CCVFH_SLURM_TIMEOUT     with CCVFH_SLURM_WAIT: give up (and scancel) after this many seconds
 # A finished step is skipped inside its job, so resubmitting after a failure reruns only what
 # is missing.
+# The caller sets root and PIPELINE_NAME and sources scripts/lib/pipeline.sh first.
 : "${CCVFH_SLURM_WIDTH:=4}"
 [[ $CCVFH_SLURM_WIDTH =~ ^[1-9][0-9]*$ ]] || die "CCVFH_SLURM_WIDTH=$CCVFH_SLURM_WIDTH: expected a whole number >= 1"
 command -v sbatch >/dev/null || die "sbatch not found: run on a Slurm submit host (or scripts/slurm/cluster.sh for a test cluster)"
 slurm_jobs=()
+
+# pipeline_run SCRIPT OUT_DIR ARG...: run=(the local script with ARG...), w = the array width,
+# work = the log folder. The jobs start in this folder, so relative paths (and the ids made
+# from them) are the ones a local run in this folder sees.
+pipeline_run() {
+  run=("$root/scripts/$1")
+  local out=$2
+  shift 2
+  run+=("$@")
+  w=$CCVFH_SLURM_WIDTH work=${CCVFH_SLURM_WORK:-$out/slurm}
+  mkdir -p "$out" "$work"
+}
 
 # submit NAME TASKS DEPENDENCY VAR=VALUE... -- COMMAND...   sets $job to the job id
 # TASKS > 1 makes an array 0..TASKS-1. DEPENDENCY is sbatch's --dependency (empty: none).
@@ -31,6 +44,15 @@ submit() {
   job=${job%%;*}
   slurm_jobs+=("$job")
   log "submitted $name: job $job${dep:+ (after $dep)}$( (( tasks > 1 )) && echo ", $tasks tasks")"
+}
+
+# submitted RESULT: prints the job ids; with CCVFH_SLURM_WAIT=1 waits for them (wait_jobs) and
+# says where RESULT is.
+submitted() {
+  echo "${slurm_jobs[*]}"
+  [[ ${CCVFH_SLURM_WAIT:-} == 1 ]] || return 0
+  wait_jobs
+  log "$1"
 }
 
 # Waits until every submitted job has left the queue, then fails (exit 2) naming each task

@@ -8,13 +8,8 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 PIPELINE_NAME=slurm-table1
 source "$root/scripts/lib/pipeline.sh"
 [[ $# -ge 2 ]] || die "usage: scripts/slurm/table1.sh DATASET_DIR OUT_DIR [MANIFEST]"
-# The jobs start in this folder, so relative paths (and the ids made from them) stay as given.
-args=("$@")
-work=${CCVFH_SLURM_WORK:-$2/slurm}
-mkdir -p "$work"
 source "$root/scripts/slurm/submit.sh"
-w=$CCVFH_SLURM_WIDTH run=("$root/scripts/table1.sh" "${args[@]}")
-mkdir -p "$2"
+pipeline_run table1.sh "$2" "$@"
 
 # Two descriptors: describe and cells are 2 x w tasks, merge and fit one task per descriptor.
 # Merge and fit run after any outcome of their shards, so that a failed shard fails them with a
@@ -25,8 +20,4 @@ submit merge 2 "afterany:$job" PART=merge SHARDS="$w" -- "${run[@]}"
 submit cells $((2 * w)) "afterok:$job" PART=cells SHARDS="$w" -- "${run[@]}"
 submit fit 2 "afterany:$job" PART=fit SHARDS="$w" -- "${run[@]}"
 submit compare 1 "afterok:$job" PART=compare -- "${run[@]}"
-echo "${slurm_jobs[*]}"
-if [[ ${CCVFH_SLURM_WAIT:-} == 1 ]]; then
-  wait_jobs
-  log "Table I: ${args[1]}/comparison/comparison.md"
-fi
+submitted "Table I: $2/comparison/comparison.md"

@@ -8,10 +8,8 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 PIPELINE_NAME=slurm-table2
 source "$root/scripts/lib/pipeline.sh"
 [[ $# -eq 3 ]] || die "usage: scripts/slurm/table2.sh TRAIN_DATASET_DIR SCENES_DIR OUT_DIR"
-work=${CCVFH_SLURM_WORK:-$3/slurm}
-mkdir -p "$3" "$work"
 source "$root/scripts/slurm/submit.sh"
-w=$CCVFH_SLURM_WIDTH run=("$root/scripts/table2.sh" "$@")
+pipeline_run table2.sh "$3" "$@"
 
 # The scenes' segmentation and the training features need nothing else; the scene objects need
 # every scene segmented. finish runs after any outcome, so that it names a failed shard.
@@ -19,8 +17,4 @@ submit segment "$w" "" PART=segment SHARDS="$w" -- "${run[@]}"; segment=$job
 submit describe-train $((2 * w)) "" PART=describe-train SHARDS="$w" -- "${run[@]}"; train=$job
 submit describe-scenes $((2 * w)) "afterok:$segment" PART=describe-scenes SHARDS="$w" -- "${run[@]}"
 submit finish 1 "afterany:$train:$job" PART=finish SHARDS="$w" -- "${run[@]}"
-echo "${slurm_jobs[*]}"
-if [[ ${CCVFH_SLURM_WAIT:-} == 1 ]]; then
-  wait_jobs
-  log "Table II: $3/comparison/comparison.md"
-fi
+submitted "Table II: $3/comparison/comparison.md"

@@ -111,7 +111,7 @@ TEST(SlurmTable1, ShardedOnSlurmIsByteIdenticalToTheLocalRun) {
       ran.push_back(text.substr(at + 13, text.find('\n', at) - at - 13));
   }
   std::sort(ran.begin(), ran.end());
-  EXPECT_EQ(ran, (std::vector<std::string>{"describe cvfh 1/3", "merge cvfh"}));
+  EXPECT_EQ(ran, (std::vector<std::string>{"describe cvfh 1/3", "merge describe cvfh"}));
   expectSameOutputs(dir / "local" / "out", dir / "slurm" / "out");
 }
 
