@@ -10,6 +10,14 @@ SCENES_FRAMES ?= $(abspath $(CURDIR)/../shared/data/real/wrgbd-scenes/table_1)
 SCENES_MAT ?= $(abspath $(CURDIR)/../shared/data/real/wrgbd-scenes/table_1.mat)
 BIN := $(CURDIR)/build/bin
 export BIN
+# SLURM=1: the three tables run as Slurm job arrays (scripts/slurm/, docs/scale-out.md) through the
+# same targets and scripts, with the same outputs; make waits for each table's jobs.
+SLURM ?=
+ifeq ($(SLURM),1)
+RUN_TABLE := CCVFH_SLURM_WAIT=1 scripts/slurm/
+else
+RUN_TABLE := JOBS=1 scripts/
+endif
 
 ifeq ($(SCALE),small)
 SYNTH_ARGS := SYNTH_SCALE=small
@@ -38,10 +46,10 @@ $(DATA)/synth-table2/scenes/.complete:
 	$(MAKE) -f Makefile.datasets $@ DATA=$(DATA) BIN=$(BIN) $(SYNTH_ARGS)
 
 $(RESULTS)/table1/.complete: $(T1_DEPS)
-	JOBS=1 scripts/table1.sh $(T1_DATA) $(RESULTS)/table1 $(T1_MANIFEST)
+	$(RUN_TABLE)table1.sh $(T1_DATA) $(RESULTS)/table1 $(T1_MANIFEST)
 	touch $@
 $(RESULTS)/table2/.complete: $(DATA)/synth-table2/objects/.complete $(DATA)/synth-table2/scenes/.complete
-	JOBS=1 scripts/table2.sh $(DATA)/synth-table2/objects $(DATA)/synth-table2/scenes $(RESULTS)/table2
+	$(RUN_TABLE)table2.sh $(DATA)/synth-table2/objects $(DATA)/synth-table2/scenes $(RESULTS)/table2
 	touch $@
 $(RESULTS)/grasp/.complete: $(RESULTS)/table2/.complete
 	scripts/grasp-run.sh $(RESULTS)/table2 $(DATA)/synth-table2/scenes $(RESULTS)/grasp 3
@@ -50,7 +58,7 @@ $(RESULTS)/grasp/.complete: $(RESULTS)/table2/.complete
 # then the blocked cross-validation over 1-62 is the figure).
 $(RESULTS)/scenes/.complete:
 	if [ -d "$(SCENES_FRAMES)" ] && [ -f "$(SCENES_MAT)" ]; then \
-	  JOBS=1 TRAIN_FRAMES=1-62 TEST_FRAMES=63-125 scripts/scenes-table.sh "$(SCENES_FRAMES)" "$(SCENES_MAT)" $(RESULTS)/scenes; \
+	  TRAIN_FRAMES=1-62 TEST_FRAMES=63-125 $(RUN_TABLE)scenes-table.sh "$(SCENES_FRAMES)" "$(SCENES_MAT)" $(RESULTS)/scenes; \
 	else \
 	  mkdir -p $(RESULTS)/scenes && echo "$(SCENES_FRAMES) is absent" > $(RESULTS)/scenes/skipped.txt; \
 	fi

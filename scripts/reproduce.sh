@@ -4,6 +4,7 @@
 # (FORCE=1 redoes all). Parallel: make -j over the independent parts.
 #   scripts/reproduce.sh                      synthetic data (the embedded default)
 #   SCALE=small scripts/reproduce.sh          a tenth of the data, for a quick look
+#   SLURM=1 scripts/reproduce.sh              the tables as Slurm jobs (docs/scale-out.md), same results
 #   WRGBD=DIR scripts/reproduce.sh            Table I on the real Washington data in DIR
 #                                             (make -f Makefile.datasets wrgbd-table1 makes DIR=data/wrgbd)
 set -euo pipefail
@@ -19,5 +20,5 @@ for t in ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-grasp ccvfh-s
   [[ -x build/bin/$t ]] || { echo "reproduce: build/bin/$t was not built" >&2; exit 1; }
 done
 echo "reproduce: tools built after ${SECONDS} s" >&2
-make -f scripts/reproduce.mk -j"$(nproc)" SCALE="${SCALE:-full}" WRGBD="${WRGBD:-}" RESULTS="${RESULTS:-results}" DATA="${DATA:-data}"
+make -f scripts/reproduce.mk -j"$(nproc)" SCALE="${SCALE:-full}" SLURM="${SLURM:-}" WRGBD="${WRGBD:-}" RESULTS="${RESULTS:-results}" DATA="${DATA:-data}"
 echo "reproduce: done after ${SECONDS} s — see ${RESULTS:-results}/report.md" >&2
