@@ -1,0 +1,82 @@
+#include "describe_command.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "describe/plot.hpp"
+#include "describe/shards.hpp"
+#include "io/feature_table.hpp"
+#include "io/input_error.hpp"
+#include "matched_segments.hpp"
+#include "output_file.hpp"
+#include "progress_bar.hpp"
+#include "tool_runner.hpp"
+
+namespace ccvfh::tools {
+namespace d = describe;
+
+void addDescribeOptions(CLI::App& app, DescribeFlags& f) {
+  app.add_option("inputs", f.inputs, "PCD files, RGB-D colour images, folders of PCDs, segments folders or Washington-layout datasets");
+  app.add_option("--output", f.output, "features CSV (a .json sidecar is written next to it); - for stdout, no sidecar");
+  app.add_option("--label", f.label, "label for inputs that have none of their own");
+  app.add_option("--jobs", f.batch.jobs, "worker threads (output is identical for any value)")->capture_default_str();
+  app.add_option("--shard", f.shard, "I/N: describe only the I-th of N contiguous slices of the input list (0-based); "
+                                     "join the parts with `merge`");
+  app.add_flag("--strict", f.batch.strict, "stop (exit 2) at an unusable cloud instead of skipping it");
+  app.add_option("--matched", f.matched, "truth CSVs (ccvfh-dataset label-segments/label-boxes): describe only the "
+                                         "segments matched there, labelled with their class");
+  addDescriptorOptions(app, f.descriptor);
+  addRgbdInputOptions(app, f.rgbd, false);
+}
+
+int runDescribe(DescribeFlags& f) {
+  if (f.output.empty()) throw io::InputError("--output is required (the features CSV to write)");
+  const d::DescribeOptions opt = f.descriptor.resolved();
+  f.batch.check();
+  f.batch.load = f.rgbd.resolved();
+  const io::Shard part = f.shard.empty() ? io::Shard{} : io::parseShard(f.shard);
+  auto items = d::collectInputs(f.inputs, f.label);
+  if (!f.matched.empty())
+    spdlog::info("--matched: {} unmatched segments left out", keepMatchedSegments(items, f.matched));
+  nlohmann::json extra = {{"tool", "ccvfh-describe"}, {"skipped", nlohmann::json::array()}};
+  if (!f.shard.empty()) {  // even 0/1: a part with its record, so that `merge` takes it
+    if (f.output == "-") throw io::InputError("--shard needs a file --output (a part carries a sidecar)");
+    d::ShardSlice slice = d::takeShard(items, part, f.batch.load);
+    items = std::move(slice.items);
+    extra["shard"] = std::move(slice.record);
+  }
+  if (!d::descriptorIsDeterministic(opt.descriptor))
+    spdlog::warn("{} (PCL's ESFEstimation) seeds rand() from the clock: rows differ between runs", opt.descriptor);
+  ProgressBar bar("describe");
+  const d::BatchResult r = d::describeAll(items, opt, f.batch, bar.callback());
+  bar.finish();
+  for (const auto& s : r.skipped) spdlog::warn("skipped {}: {}", s.id, s.reason);
+  for (const auto& s : r.skipped) extra["skipped"].push_back({{"id", s.id}, {"reason", s.reason}});
+  if (f.output == "-") writeOutput("-", io::featureTableCsv(r.table));  // rows to read, not to train on
+  else io::writeFeatureTable(f.output, r.table, extra);
+  if (r.table.rows() == 0) spdlog::warn("no object could be described: {} is empty", f.output.string());
+  spdlog::info("described {} of {} objects ({} skipped) with {} in {:.2f} s", r.table.rows(), items.size(),
+               r.skipped.size(), opt.descriptor, elapsedSeconds());
+  return 0;
+}
+
+void addPlotCommand(CLI::App& app, PlotFlags& f) {
+  f.command = app.add_subcommand("plot", "Draw one object's descriptor as a bar chart with its parts marked");
+  f.command->fallthrough();  // -v/-q/--version after "plot" go to the main app
+  f.command->add_option("object", f.input, "object PCD")->required();
+  f.command->add_option("--output", f.output, "PNG to write")->required();
+  addDescriptorOptions(*f.command, f.descriptor);
+}
+
+int runPlot(const PlotFlags& f) {
+  const d::DescribeOptions opt = f.descriptor.resolved();
+  const auto cloud = io::loadCloud(f.input);
+  std::vector<float> v;
+  try { v = d::describeCloud(cloud, opt); }
+  catch (const d::UnusableCloud& e) { throw io::InputError(f.input, e.what(), "plot another object"); }
+  d::writePlot(f.output, d::plotDescriptor(v, d::descriptorParts(opt.descriptor),
+                                           opt.descriptor + ": " + f.input.filename().string()));
+  spdlog::info("wrote {} in {:.2f} s", f.output.string(), elapsedSeconds());
+  return 0;
+}
+
+}  // namespace ccvfh::tools
