@@ -31,7 +31,7 @@ TEST(CcvfhTrainCells, FitFromCellPartsIsByteIdenticalToOneProcess) {
   io::writeFeatureTable(dir / "f.csv", learn::testing::blobs(3, 20, 6, 2.0, 1));
   ASSERT_EQ(runTool("ccvfh-train", q(dir / "f.csv") + kGrid + " --output " + q(dir / "whole.yml")).exit_code, 0);
   const std::string whole = test::readText(dir / "whole.yml");
-  for (int n : {1, 5, 12, 13}) {  // 12: one cell a part; 13: one part is empty
+  for (int n : {1, 3, 7, 12, 13}) {  // 12: one cell a part; 13: one part is empty
     std::string parts;
     for (int i = 0; i < n; ++i)
       parts += cellPart(dir, std::to_string(i) + "/" + std::to_string(n), "c" + std::to_string(i) + ".json");
