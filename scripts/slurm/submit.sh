@@ -4,7 +4,7 @@
 #   CCVFH_SLURM_WIDTH       shards per sharded part, i.e. the array width per descriptor (default 4)
 #   CCVFH_SLURM_WORK        shared folder for job logs (default OUT/slurm); OUT, the data and this
 #                           checkout must be on a file system every node sees at the same path
-#   CCVFH_SLURM_WAIT=1      wait for the last job and exit with its outcome (as --wait)
+#   CCVFH_SLURM_WAIT=1      wait for the jobs and exit with their outcome (or --wait first)
 #   CCVFH_SLURM_ARGS        extra sbatch options, e.g. "--account=lab --time=01:00:00"
 #   CCVFH_SLURM_TIMEOUT     with CCVFH_SLURM_WAIT: give up (and scancel) after this many seconds
 # A finished step is skipped inside its job, so resubmitting after a failure reruns only what

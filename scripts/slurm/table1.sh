@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Table I on a Slurm cluster: scripts/table1.sh's parts as jobs, sharded, with --dependency.
-#   scripts/slurm/table1.sh DATASET_DIR OUT_DIR [MANIFEST]
+#   scripts/slurm/table1.sh [--wait] DATASET_DIR OUT_DIR [MANIFEST]
 # Same arguments, same outputs (byte for byte) as scripts/table1.sh; settings (partition, array
 # width, work folder, waiting) in scripts/slurm/submit.sh. docs/scale-out.md.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 PIPELINE_NAME=slurm-table1
 source "$root/scripts/lib/pipeline.sh"
-[[ $# -ge 2 ]] || die "usage: scripts/slurm/table1.sh DATASET_DIR OUT_DIR [MANIFEST]"
+[[ ${1:-} == --wait ]] && { export CCVFH_SLURM_WAIT=1; shift; }
+[[ $# -ge 2 ]] || die "usage: scripts/slurm/table1.sh [--wait] DATASET_DIR OUT_DIR [MANIFEST]"
 source "$root/scripts/slurm/submit.sh"
 pipeline_run table1.sh "$2" "$@"
 

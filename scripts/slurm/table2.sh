@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Table II on a Slurm cluster: scripts/table2.sh's parts as jobs, sharded, with --dependency.
-#   scripts/slurm/table2.sh TRAIN_DATASET_DIR SCENES_DIR OUT_DIR
+#   scripts/slurm/table2.sh [--wait] TRAIN_DATASET_DIR SCENES_DIR OUT_DIR
 # Same arguments, same outputs (byte for byte) as scripts/table2.sh; settings (partition, array
 # width, work folder, waiting) in scripts/slurm/submit.sh. docs/scale-out.md.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 PIPELINE_NAME=slurm-table2
 source "$root/scripts/lib/pipeline.sh"
-[[ $# -eq 3 ]] || die "usage: scripts/slurm/table2.sh TRAIN_DATASET_DIR SCENES_DIR OUT_DIR"
+[[ ${1:-} == --wait ]] && { export CCVFH_SLURM_WAIT=1; shift; }
+[[ $# -eq 3 ]] || die "usage: scripts/slurm/table2.sh [--wait] TRAIN_DATASET_DIR SCENES_DIR OUT_DIR"
 source "$root/scripts/slurm/submit.sh"
 pipeline_run table2.sh "$3" "$@"
 
