@@ -48,14 +48,17 @@ TEST_P(LinkedLibraries, NoGdalAndNoMoreLibrariesThanTheBound) {
   EXPECT_EQ(ldd.find("libopencv_imgcodecs"), std::string::npos) << b.tool << "\n" << ldd;
   // PCL is only in the modules that the stock-PCL methods load on first use (io/optional_module.hpp).
   EXPECT_EQ(ldd.find("libpcl_"), std::string::npos) << b.tool << " links PCL\n" << ldd;
+  // libmatio (and HDF5, libcurl, OpenSSL behind it) only in the .mat reader's module.
+  EXPECT_EQ(ldd.find("libmatio"), std::string::npos) << b.tool << " links libmatio\n" << ldd;
+  EXPECT_EQ(ldd.find("libhdf5"), std::string::npos) << b.tool << " links HDF5\n" << ldd;
   EXPECT_LE(lines(ldd), b.max_libraries) << b.tool << "\n" << ldd;
 }
 
 INSTANTIATE_TEST_SUITE_P(Tools, LinkedLibraries,
                          ::testing::Values(Bound{"ccvfh-segment", 32}, Bound{"ccvfh-describe", 32},
-                                           Bound{"ccvfh-train", 30}, Bound{"ccvfh-eval", 85},
+                                           Bound{"ccvfh-train", 30}, Bound{"ccvfh-eval", 32},
                                            Bound{"ccvfh-grasp", 12}, Bound{"ccvfh-synth", 15},
-                                           Bound{"ccvfh-dataset", 55}),
+                                           Bound{"ccvfh-dataset", 15}),
                          [](const auto& info) {
                            std::string n = info.param.tool;
                            for (auto& c : n) if (c == '-') c = '_';

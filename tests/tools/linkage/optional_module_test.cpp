@@ -1,5 +1,5 @@
-// The stock-PCL methods are modules loaded on first use (lib/io/optional_module.hpp), so that the
-// tools start without PCL. The default methods must not need them, and a module that cannot be
+// The stock-PCL methods and the .mat reader are modules loaded on first use
+// (lib/io/optional_module.hpp), so that the tools start without PCL and HDF5. The default methods must not need them, and a module that cannot be
 // loaded is one line and exit 2, with nothing written.
 #include <algorithm>
 #include <cstdlib>
@@ -29,6 +29,24 @@ class WithoutModules : public ::testing::Test {
   std::string path(const std::string& name) const { return shellQuote((dir_ / name).string()); }
   ScratchDir dir_;
 };
+
+// Reading Washington Scenes .mat labels is the matio module's (io/matio_module.hpp); without it the
+// commands that read them say so in one line, and nothing is written.
+TEST_F(WithoutModules, AMatLabelFileIsOneLineAndExit2AndWritesNothing) {
+  ASSERT_EQ(runTool("ccvfh-segment", path("scene.pcd") + " -q --output " + path("segments")).exit_code, 0);
+  test::writeText(dir_ / "video.mat", "not read: the module is missing before the file is opened");
+  const auto boxes = runTool("ccvfh-dataset", "label-boxes " + path("segments") + " --boxes " + path("video.mat") +
+                                                  " --output " + path("truth.csv"));
+  EXPECT_EQ(boxes.exit_code, 2) << boxes.err;
+  EXPECT_NE(boxes.err.find("libccvfh_io_matio.so"), std::string::npos) << boxes.err;
+  EXPECT_EQ(std::count(boxes.err.begin(), boxes.err.end(), '\n'), 1) << boxes.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "truth.csv"));
+  const auto detection = runTool("ccvfh-eval", "detection --boxes " + path("video.mat") + " " + path("segments") +
+                                                   " --output " + path("detection.json"));
+  EXPECT_EQ(detection.exit_code, 2) << detection.err;
+  EXPECT_NE(detection.err.find("libccvfh_io_matio.so"), std::string::npos) << detection.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "detection.json"));
+}
 
 TEST_F(WithoutModules, TheDefaultMethodsRun) {
   const auto seg = runTool("ccvfh-segment", path("scene.pcd") + " -q --output " + path("segments"));
