@@ -6,7 +6,9 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 scripts/install-deps.sh --fuzz
 build=${CCVFH_FUZZ_BUILD_DIR:-build-fuzz}
-CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCCVFH_FUZZ=ON -DCCVFH_SANITIZE=ON \
+source scripts/lib/cmake_generator.sh
+# shellcheck disable=SC2046  # the generator is two words or none
+CC=clang CXX=clang++ cmake -S . -B "$build" $(cmake_generator "$build") -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCCVFH_FUZZ=ON -DCCVFH_SANITIZE=ON \
   -DCCVFH_BUILD_TESTS=OFF -DCCVFH_BUILD_BENCHMARKS=OFF >/dev/null
 targets=$(cat fuzz/CMakeLists.txt fuzz/stages.cmake 2>/dev/null | sed -n 's/^ccvfh_fuzz_target(\([a-z_0-9]*\) .*/\1/p' || true)
 cmake --build "$build" -j"$(nproc)" --target $targets

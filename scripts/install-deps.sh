@@ -8,7 +8,7 @@
 set -euo pipefail
 
 packages=(
-  cmake g++ make
+  cmake g++ make ninja-build
   libpcl-dev                    # PCL 1.13 (pulls Eigen, FLANN, Boost, VTK headers it includes)
   libeigen3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-ml-dev

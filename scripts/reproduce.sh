@@ -13,9 +13,11 @@ echo "reproduce: building the tools" >&2
 SECONDS=0  # bash's own clock: the elapsed times below say where a run's minutes go
 scripts/install-deps.sh
 echo "reproduce: packages ready after ${SECONDS} s" >&2
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+source scripts/lib/cmake_generator.sh
+# shellcheck disable=SC2046  # the generator is two words or none
+cmake -S . -B build $(cmake_generator build) -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)" --target ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-grasp ccvfh-synth ccvfh-dataset \
-  2>&1 | grep --line-buffered -E '^\[ *[0-9]+%\] (Built target|Linking)|error' >&2 || true
+  2>&1 | grep --line-buffered -E '(Built target|Linking)|error' >&2 || true
 for t in ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-grasp ccvfh-synth ccvfh-dataset; do
   [[ -x build/bin/$t ]] || { echo "reproduce: build/bin/$t was not built" >&2; exit 1; }
 done
