@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Why Color-CVFH falls short on objects cut from scenes (issue 14): Table II's protocol on a
+# VALIDATION set of scenes (another seed than the 150 test scenes), one row per candidate cause,
+# so that no choice is made on the test scenes. docs/scenes.md, "Captures against scene objects".
+#   scripts/table2-study.sh TRAIN_DATASET_DIR VALIDATION_SCENES_DIR OUT_DIR
+# The scenes are segmented and matched once, by scripts/table2.sh's own segment part; each row
+# then describes the captures and the scene objects its way, trains on the captures and scores
+# the matched scene objects. OUT_DIR/study.md: every row's per-class F1 side by side.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+PIPELINE_NAME=table2-study
+source "$root/scripts/lib/pipeline.sh"
+[[ $# -eq 3 ]] || die "usage: scripts/table2-study.sh TRAIN_DATASET_DIR VALIDATION_SCENES_DIR OUT_DIR"
+train_dir=$1 scenes=$2 out=$3
+jobs=${JOBS:-$(nproc)} seed=${SEED:-1}
+require_tools ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-dataset
+mkdir -p "$out"
+
+PART=segment SHARDS=1 TASK=0 "$root/scripts/table2.sh" "$train_dir" "$scenes" "$out/scenes"
+mapfile -t seg_dirs < <(sed -e "s#.*/#$out/scenes/segments/#" -e 's#\.pcd$##' "$out/scenes/scenes.txt")
+names=() metrics=()
+
+# row NAME DESCRIPTOR [DESCRIBE_ARG...]: trained on the captures, scored on the scene objects.
+row() {
+  local name=$1 d=$2 dir=$out/$1
+  shift 2
+  mkdir -p "$dir"
+  step "$name: describe captures" "$dir/train.csv" ccvfh-describe -q "$train_dir/rgbd-dataset" --descriptor "$d" "$@" \
+    --jobs "$jobs" --output "$dir/train.csv"
+  step "$name: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" --output "$dir/model.yml"
+  objects "$name" "$d" "$@"
+  step "$name: label" "$dir/test.csv" ccvfh-dataset -q relabel "$dir/scene-objects.csv" \
+    --truth "${seg_dirs[@]/%/.truth.csv}" --output "$dir/test.csv"
+  step "$name: evaluate" "$dir/eval" ccvfh-eval -q classify --model "$dir/model.yml" "$dir/test.csv" --output "$dir/eval"
+  names+=("$name") metrics+=("$dir/eval/metrics.json")
+}
+objects() {
+  local name=$1 d=$2 dir=$out/$1
+  shift 2
+  step "$name: describe scene objects" "$dir/scene-objects.csv" ccvfh-describe -q "${seg_dirs[@]}" --descriptor "$d" "$@" \
+    --jobs "$jobs" --output "$dir/scene-objects.csv"
+}
+
+# The paper's descriptor and its two parts.
+row color-cvfh color-cvfh
+row cvfh cvfh
+row colour-only color-hist
+# Each way of making one vector of CVFH's smooth regions (the default is weighted-mean).
+for r in largest mean max; do row "color-cvfh-$r" color-cvfh --cvfh-reduction "$r"; done
+
+# The domain gap itself: the same descriptor trained on scene objects (even-numbered scenes) and
+# scored on the others. What this row gains over color-cvfh is what the captures lack.
+dir=$out/scene-trained
+mkdir -p "$dir"
+even=() odd=()
+for i in "${!seg_dirs[@]}"; do
+  if (( i % 2 == 0 )); then even+=("${seg_dirs[$i]}.truth.csv"); else odd+=("${seg_dirs[$i]}.truth.csv"); fi
+done
+step "scene-trained: label even scenes" "$dir/train.csv" ccvfh-dataset -q relabel "$out/color-cvfh/scene-objects.csv" \
+  --truth "${even[@]}" --output "$dir/train.csv"
+step "scene-trained: label odd scenes" "$dir/test.csv" ccvfh-dataset -q relabel "$out/color-cvfh/scene-objects.csv" \
+  --truth "${odd[@]}" --output "$dir/test.csv"
+step "scene-trained: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" --output "$dir/model.yml"
+step "scene-trained: evaluate" "$dir/eval" ccvfh-eval -q classify --model "$dir/model.yml" "$dir/test.csv" --output "$dir/eval"
+# The captures' model on the same odd scenes, for a like-for-like pair.
+step "captures on odd scenes" "$out/color-cvfh/eval-odd" ccvfh-eval -q classify --model "$out/color-cvfh/model.yml" \
+  "$dir/test.csv" --output "$out/color-cvfh/eval-odd"
+names+=(captures-odd-scenes scene-trained-odd-scenes) metrics+=("$out/color-cvfh/eval-odd/metrics.json" "$dir/eval/metrics.json")
+
+step "study table" "$out/comparison" ccvfh-eval -q compare "${metrics[@]}" --names "$(IFS=,; echo "${names[*]}")" \
+  --output "$out/comparison"
+log "study: $out/comparison/comparison.md"
