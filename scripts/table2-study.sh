@@ -47,6 +47,12 @@ row cvfh cvfh
 row colour-only color-hist
 # Each way of making one vector of CVFH's smooth regions (the default is weighted-mean).
 for r in largest mean max; do row "color-cvfh-$r" color-cvfh --cvfh-reduction "$r"; done
+# The colour part without the points at the objects' image outline, where colour and depth disagree.
+for t in 1 2 3; do row "color-cvfh-trim$t" color-cvfh --color-outline-trim "$t"; done
+row colour-only-trim2 color-hist --color-outline-trim 2
+# The value channel scaled to each object's median: scenes are darker than the captures.
+row color-cvfh-vnorm color-cvfh --color-value-norm median
+row colour-only-vnorm color-hist --color-value-norm median
 
 # The domain gap itself: the same descriptor trained on scene objects (even-numbered scenes) and
 # scored on the others. What this row gains over color-cvfh is what the captures lack.

@@ -1,5 +1,6 @@
 #include "describe/color_histogram.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ccvfh::describe {
@@ -43,6 +44,37 @@ Hsv8 rgbToHsv8(std::uint8_t r8, std::uint8_t g8, std::uint8_t b8) {
   out.h = static_cast<std::uint8_t>(h);
   out.s = static_cast<std::uint8_t>(s);
   out.v = static_cast<std::uint8_t>(v);
+  return out;
+}
+
+namespace {
+bool finitePoint(const pcl::PointXYZRGB& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+}  // namespace
+
+std::vector<float> colorHistogramValueNormalised(const io::Cloud& cloud) {
+  std::vector<Hsv8> hsv;
+  hsv.reserve(cloud.size());
+  std::array<std::uint32_t, 256> v_count{};
+  for (const auto& p : cloud.points) {
+    if (!finitePoint(p)) continue;
+    hsv.push_back(rgbToHsv8(p.r, p.g, p.b));
+    ++v_count[hsv.back().v];
+  }
+  std::vector<float> out(kColorHistogramSize, 0.0f);
+  if (hsv.empty()) return out;
+  // The lower median: an exact integer, the same on every machine.
+  std::size_t seen = 0, median = 0;
+  while (median < 255 && (seen += v_count[median]) * 2 < hsv.size()) ++median;
+  const double gain = median > 0 ? 128.0 / median : 1.0;
+  std::array<std::uint32_t, kColorHistogramSize> counts{};
+  for (const Hsv8& c : hsv) {
+    const auto v = static_cast<std::uint8_t>(std::min(255L, std::lround(c.v * gain)));
+    ++counts[hueBin(c.h)];
+    ++counts[kHueBins + svBin(c.s)];
+    ++counts[kHueBins + kSaturationBins + svBin(v)];
+  }
+  const double scale = 100.0 / hsv.size();
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(counts[i] * scale);
   return out;
 }
 

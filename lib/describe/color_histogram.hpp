@@ -32,4 +32,10 @@ inline std::size_t svBin(std::uint8_t x) { return x / 5u < 50u ? x / 5u : 50u; }
 // depend on the point count. All zeros when there is no finite point.
 std::vector<float> colorHistogram(const io::Cloud& cloud);
 
+// The same with each point's value V scaled by 128 / (the cloud's median V) before binning (and
+// clamped to 255), so that an object seen darker or brighter as a whole (exposure, the light's
+// direction, a neighbour's shadow) keeps its value histogram; hue and saturation are unchanged.
+// `--color-value-norm median` (docs/describe.md); the paper's histogram is colorHistogram above.
+std::vector<float> colorHistogramValueNormalised(const io::Cloud& cloud);
+
 }  // namespace ccvfh::describe

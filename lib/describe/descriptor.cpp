@@ -7,6 +7,7 @@
 #include <map>
 
 #include "describe/color_histogram.hpp"
+#include "describe/color_outline.hpp"
 #include "describe/stock_pcl_module.hpp"
 #include "io/input_error.hpp"
 
@@ -127,6 +128,10 @@ void DescribeOptions::check() const {
   if (!(normal_radius > 0.0f) || normal_radius > 1.0f) throw io::InputError("--normal-radius must be in (0, 1] metres");
   if (std::find(reductionNames().begin(), reductionNames().end(), reduction) == reductionNames().end())
     throw io::InputError("--cvfh-reduction " + reduction + " is unknown (choose largest, mean, weighted-mean or max)");
+  if (color_value_norm != "none" && color_value_norm != "median")
+    throw io::InputError("--color-value-norm must be none or median, not \"" + color_value_norm + "\"");
+  if (color_outline_trim < 0 || color_outline_trim > 50)
+    throw io::InputError("--color-outline-trim must be in [0, 50] pixels (0 = off)");
   if (di.cvfh_family) cvfh.check();
 }
 
@@ -134,7 +139,12 @@ nlohmann::json descriptorParameters(const DescribeOptions& opt) {
   const DescriptorInfo& di = info(opt.descriptor);
   nlohmann::json p = nlohmann::json::object();
   p["descriptor"] = opt.descriptor;
-  if (di.color && opt.descriptor != "gasd-color") p["color_histogram"] = "hsv8-opencv h90 s51 v51, each part sums to 100";
+  if (di.color && opt.descriptor != "gasd-color") {
+    p["color_histogram"] = "hsv8-opencv h90 s51 v51, each part sums to 100";
+    // Only when set: the paper's descriptor keeps the parameters (and files) it always had.
+    if (opt.color_outline_trim > 0) p["color_outline_trim_px"] = opt.color_outline_trim;
+    if (opt.color_value_norm != "none") p["color_value_norm"] = opt.color_value_norm;
+  }
   if (di.shape) {
     p["voxel_size_m"] = shortest(opt.voxel_size);
     if (opt.descriptor != "esf" && opt.descriptor != "gasd-color") {
@@ -197,7 +207,11 @@ std::vector<float> describeCloud(const io::LoadedCloud& cloud, const DescribeOpt
   if (di.color && !cloud.has_color) throw UnusableCloud("has no colour field (rgb/rgba), which " + d + " needs");
   std::vector<float> out;
   out.reserve(di.dimension);
-  if (d == "color-cvfh" || d == "color-cvfh-pcl" || d == "color-hist") out = colorHistogram(*cloud.cloud);
+  if (d == "color-cvfh" || d == "color-cvfh-pcl" || d == "color-hist") {
+    const io::Cloud interior = opt.color_outline_trim > 0 ? colorInterior(cloud, opt.color_outline_trim) : io::Cloud();
+    const io::Cloud& colours = opt.color_outline_trim > 0 ? interior : *cloud.cloud;
+    out = opt.color_value_norm == "median" ? colorHistogramValueNormalised(colours) : colorHistogram(colours);
+  }
   if (d == "gasd-color") return finiteOrThrow(stockPclDescriptors().gasd_color(cloud));
   if (!di.shape) return out;
 

@@ -26,6 +26,8 @@ struct DescribeOptions {
   float normal_radius = 0.02f;            // m: neighbourhood of the surface normals
   bool pixel_normals = true;              // Washington imX/imY: neighbours from the pixel grid
   std::string reduction = "weighted-mean";  // one of reductionNames(); chosen by measurement (docs/describe.md)
+  int color_outline_trim = 0;             // pixels of the outline left out of the colour part (0: the paper's)
+  std::string color_value_norm = "none";  // none (the paper's) | median: V scaled to the object's median
   CvfhOptions cvfh;
   void check() const;  // throws io::InputError naming the option
 };

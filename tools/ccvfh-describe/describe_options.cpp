@@ -13,6 +13,12 @@ void addDescriptorOptions(CLI::App& app, DescriptorFlags& f) {
                  "(same as the *-pcl descriptor names)")->check(CLI::IsMember({"ours", "pcl"}))->capture_default_str();
   app.add_option("--cvfh-reduction", o.reduction, "largest|mean|weighted-mean|max: one vector from CVFH's regions")
       ->capture_default_str();
+  app.add_option("--color-outline-trim", o.color_outline_trim,
+                 "pixels: leave the points this close to the object's image outline out of the colour part "
+                 "(needs a pixel grid; 0 = the paper's Color-CVFH)")->capture_default_str();
+  app.add_option("--color-value-norm", o.color_value_norm,
+                 "none|median: scale each point's V by 128 / the object's median V before binning (none = the "
+                 "paper's Color-CVFH)")->capture_default_str();
   app.add_option("--voxel-size", o.voxel_size, "metres; > 0 voxel-downsamples the shape part first")->capture_default_str();
   app.add_option("--normal-radius", o.normal_radius, "metres, surface normal neighbourhood")->capture_default_str();
   app.add_flag("--no-pixel-normals", f.no_pixel_normals,
