@@ -21,12 +21,14 @@ mapfile -t seg_dirs < <(sed -e "s#.*/#$out/scenes/segments/#" -e 's#\.pcd$##' "$
 names=() metrics=()
 
 # row NAME DESCRIPTOR [DESCRIBE_ARG...]: trained on the captures, scored on the scene objects.
+# train_args: options for the captures only.
+train_args=()
 row() {
   local name=$1 d=$2 dir=$out/$1
   shift 2
   mkdir -p "$dir"
   step "$name: describe captures" "$dir/train.csv" ccvfh-describe -q "$train_dir/rgbd-dataset" --descriptor "$d" "$@" \
-    --jobs "$jobs" --output "$dir/train.csv"
+    "${train_args[@]}" --jobs "$jobs" --output "$dir/train.csv"
   step "$name: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" --output "$dir/model.yml"
   objects "$name" "$d" "$@"
   step "$name: label" "$dir/test.csv" ccvfh-dataset -q relabel "$dir/scene-objects.csv" \
@@ -53,6 +55,11 @@ row colour-only-trim2 color-hist --color-outline-trim 2
 # The value channel scaled to each object's median: scenes are darker than the captures.
 row color-cvfh-vnorm color-cvfh --color-value-norm median
 row colour-only-vnorm color-hist --color-value-norm median
+# Training on partial views of the captures as well (--partial-views K, the captures only).
+for k in 2 4; do
+  train_args=(--partial-views "$k"); row "color-cvfh-views$k" color-cvfh; row "cvfh-views$k" cvfh
+done
+train_args=()
 
 # The domain gap itself: the same descriptor trained on scene objects (even-numbered scenes) and
 # scored on the others. What this row gains over color-cvfh is what the captures lack.

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 
+#include "describe/partial_views.hpp"
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
 
@@ -125,7 +126,7 @@ BatchResult describeAll(const std::vector<DescribeItem>& items, const DescribeOp
       if (i >= n || stop.load()) return;
       try {
         const io::LoadedCloud cloud = io::loadCloud(items[i].file, batch.load);
-        values[i] = describeCloud(cloud, opt);
+        values[i] = describeCloud(items[i].view > 0 ? partialView(cloud, items[i].id) : cloud, opt);
       } catch (const UnusableCloud& e) {
         skip_reason[i] = e.what();
         if (batch.strict) {

@@ -17,6 +17,7 @@ struct DescribeItem {
   std::filesystem::path file;  // the PCD to read
   std::string id;              // features.csv id: the file path, or <input.path>#<id> for segments
   std::string label;           // category (Washington layout), --label, or empty
+  int view = 0;                // > 0: a partial view of the file (partial_views.hpp), cut by its id
 };
 
 // Expands the command-line inputs, in the order given; within a folder, sorted by path.

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "describe/partial_views.hpp"
 #include "describe/plot.hpp"
 #include "describe/shards.hpp"
 #include "io/feature_table.hpp"
@@ -24,6 +25,9 @@ void addDescribeOptions(CLI::App& app, DescribeFlags& f) {
   app.add_flag("--strict", f.batch.strict, "stop (exit 2) at an unusable cloud instead of skipping it");
   app.add_option("--matched", f.matched, "truth CSVs (ccvfh-dataset label-segments/label-boxes): describe only the "
                                          "segments matched there, labelled with their class");
+  app.add_option("--partial-views", f.partial_views, "K: also describe K partial views of every input (a side or "
+                                                     "the lower part cut away, as a neighbour hides it), rows "
+                                                     "<id>#view<k>; for training sets")->capture_default_str();
   addDescriptorOptions(app, f.descriptor);
   addRgbdInputOptions(app, f.rgbd, false);
 }
@@ -38,6 +42,11 @@ int runDescribe(DescribeFlags& f) {
   if (!f.matched.empty())
     spdlog::info("--matched: {} unmatched segments left out", keepMatchedSegments(items, f.matched));
   nlohmann::json extra = {{"tool", "ccvfh-describe"}, {"skipped", nlohmann::json::array()}};
+  if (f.partial_views < 0 || f.partial_views > 20) throw io::InputError("--partial-views must be in [0, 20]");
+  if (f.partial_views > 0) {
+    items = d::withPartialViews(items, f.partial_views);
+    extra["partial_views"] = f.partial_views;
+  }
   if (!f.shard.empty()) {  // even 0/1: a part with its record, so that `merge` takes it
     if (f.output == "-") throw io::InputError("--shard needs a file --output (a part carries a sidecar)");
     d::ShardSlice slice = d::takeShard(items, part, f.batch.load);

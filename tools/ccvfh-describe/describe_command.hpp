@@ -18,6 +18,7 @@ struct DescribeFlags {
   std::filesystem::path output;
   std::string label, shard;
   std::vector<std::string> matched;
+  int partial_views = 0;
   describe::BatchOptions batch;
   DescriptorFlags descriptor;
   RgbdInputFlags rgbd;

@@ -50,6 +50,26 @@ TEST(CcvfhDescribeShards, MergeIsByteIdenticalToOneProcessForAnyN) {
   }
 }
 
+// --partial-views: each input followed by its views, and the views shard and merge like inputs.
+TEST(CcvfhDescribeShards, PartialViewsAreRowsOfTheirOwnAndShardToo) {
+  ScratchDir dir;
+  const fs::path data = makeDataset(dir);
+  const auto whole = runTool("ccvfh-describe", "-q " + q(data) + " --partial-views 2 --output " + q(dir / "whole.csv"));
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const std::string csv = test::readText(dir / "whole.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 6 * 3);  // header, 6 clouds x (itself + 2 views)
+  EXPECT_NE(csv.find("#view2,lime,"), std::string::npos);
+  std::string parts;
+  for (int i = 0; i < 4; ++i)
+    parts += " " + describePart(dir, data, std::to_string(i) + "/4", "v" + std::to_string(i) + ".csv", " --partial-views 2");
+  ASSERT_EQ(runTool("ccvfh-describe", "merge" + parts + " --output " + q(dir / "merged.csv")).exit_code, 0);
+  EXPECT_EQ(test::readText(dir / "merged.csv"), csv);
+  EXPECT_EQ(test::readText(dir / "merged.csv.json"), test::readText(dir / "whole.csv.json"));
+  const auto bad = runTool("ccvfh-describe", "-q " + q(data) + " --partial-views 21 --output " + q(dir / "bad.csv"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.csv"));
+}
+
 TEST(CcvfhDescribeShards, RefusesBadShardsAndPartsWithExit2AndNoOutput) {
   ScratchDir dir;
   const fs::path data = makeDataset(dir);
