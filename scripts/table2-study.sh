@@ -12,7 +12,7 @@ PIPELINE_NAME=table2-study
 source "$root/scripts/lib/pipeline.sh"
 [[ $# -eq 3 ]] || die "usage: scripts/table2-study.sh TRAIN_DATASET_DIR VALIDATION_SCENES_DIR OUT_DIR"
 train_dir=$1 scenes=$2 out=$3
-jobs=${JOBS:-$(nproc)} seed=${SEED:-1}
+jobs=${JOBS:-$(nproc)} seed=${SEED:-1}  # TRAIN_ARGS: extra ccvfh-train options, e.g. "--folds 2" for tiny sets
 require_tools ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-dataset
 mkdir -p "$out"
 
@@ -29,7 +29,7 @@ row() {
   mkdir -p "$dir"
   step "$name: describe captures" "$dir/train.csv" ccvfh-describe -q "$train_dir/rgbd-dataset" --descriptor "$d" "$@" \
     "${train_args[@]}" --jobs "$jobs" --output "$dir/train.csv"
-  step "$name: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" --output "$dir/model.yml"
+  step "$name: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} --output "$dir/model.yml"
   objects "$name" "$d" "$@"
   step "$name: label" "$dir/test.csv" ccvfh-dataset -q relabel "$dir/scene-objects.csv" \
     --truth "${seg_dirs[@]/%/.truth.csv}" --output "$dir/test.csv"
@@ -73,7 +73,7 @@ step "scene-trained: label even scenes" "$dir/train.csv" ccvfh-dataset -q relabe
   --truth "${even[@]}" --output "$dir/train.csv"
 step "scene-trained: label odd scenes" "$dir/test.csv" ccvfh-dataset -q relabel "$out/color-cvfh/scene-objects.csv" \
   --truth "${odd[@]}" --output "$dir/test.csv"
-step "scene-trained: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" --output "$dir/model.yml"
+step "scene-trained: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} --output "$dir/model.yml"
 step "scene-trained: evaluate" "$dir/eval" ccvfh-eval -q classify --model "$dir/model.yml" "$dir/test.csv" --output "$dir/eval"
 # The captures' model on the same odd scenes, for a like-for-like pair.
 step "captures on odd scenes" "$out/color-cvfh/eval-odd" ccvfh-eval -q classify --model "$out/color-cvfh/model.yml" \

@@ -94,5 +94,19 @@ TEST(PipelineScripts, Table2RunsOnAUsersCapturesAndScenes) {
   EXPECT_EQ(test::readText(dir / "log").find("run  "), std::string::npos) << test::readText(dir / "log");
 }
 
+// Issue 14's study (docs/scenes.md) on a tiny set: every row ends in the one comparison table.
+TEST(PipelineScripts, Table2StudyRunsEveryRow) {
+  ScratchDir dir;
+  ASSERT_EQ(test::runTool("ccvfh-synth", "-q objects --set table2 --frames-per-video 2 --instances 1 --output " +
+                                             shellQuote((dir / "captures").string())).exit_code, 0);
+  ASSERT_EQ(test::runTool("ccvfh-synth", "-q scenes --count 12 --seed 6 --output " + shellQuote((dir / "scenes").string()))
+                .exit_code, 0);
+  ASSERT_EQ(runScript(dir, "table2-study.sh", {dir / "captures", dir / "scenes", dir / "out"}), 0) << test::readText(dir / "log");
+  const std::string table = test::readText(dir / "out" / "comparison" / "comparison.md");
+  for (const char* column : {"color-cvfh F1-score", "colour-only F1-score", "color-cvfh-views2 F1-score",
+                             "scene-trained-odd-scenes F1-score"})
+    EXPECT_NE(table.find(column), std::string::npos) << column << "\n" << table;
+}
+
 }  // namespace
 }  // namespace ccvfh
