@@ -10,9 +10,14 @@ target_compile_definitions(ccvfh_test_support PUBLIC
   CCVFH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CCVFH_SHARED_REAL_DIR="${PROJECT_SOURCE_DIR}/../shared/data/real")
 
-# ccvfh_add_test(NAME SOURCES a.cpp ... DEPENDS libs... [TOOLS ccvfh-x ...])
+# ccvfh_add_test(NAME SOURCES a.cpp ... DEPENDS libs... [TOOLS ccvfh-x ...] [COST N])
+# COST: ctest starts tests of a higher cost first; a fresh clone has no timings of its own, so the
+# long tests (the pipelines, the Slurm cluster) would otherwise run last, alone on the machine.
 function(ccvfh_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;TOOLS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "SOURCES;DEPENDS;TOOLS" ${ARGN})
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
+  endif()
   add_executable(${name} ${ARG_SOURCES} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support/module_environment.cpp)
   target_compile_options(${name} PRIVATE ${CCVFH_WARNINGS})
   target_link_libraries(${name} PRIVATE ccvfh_test_support GTest::gtest_main ${ARG_DEPENDS})
@@ -20,7 +25,7 @@ function(ccvfh_add_test name)
   if(ARG_TOOLS)
     add_dependencies(${name} ${ARG_TOOLS})
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 COST ${ARG_COST})
 endfunction()
 
 foreach(stage IN LISTS CCVFH_STAGES)
