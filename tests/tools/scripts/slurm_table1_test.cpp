@@ -66,6 +66,11 @@ void expectSameOutputs(const fs::path& local, const fs::path& slurm) {
 }
 
 TEST(SlurmTable1, ShardedOnSlurmIsByteIdenticalToTheLocalRun) {
+#if defined(__SANITIZE_ADDRESS__)
+  // The shard and merge code runs under the sanitizers in the tools' own tests; here the same
+  // binaries would only be slower (224 s against 74 s in CI), and the release run covers the cluster.
+  GTEST_SKIP() << "sanitizer build: the Slurm pipeline test runs in the release build";
+#endif
   ScratchDir dir;
   fs::create_directories(dir / "cluster");
   Cluster cluster(dir / "cluster");
