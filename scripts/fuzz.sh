@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang + ASan/UBSan and runs each for SECONDS (default 60).
 #   scripts/fuzz.sh [SECONDS]
+# Exit 1: a finding (the input is kept under build-fuzz/); exit 3: the targets did not build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -11,7 +12,7 @@ source scripts/lib/cmake_generator.sh
 CC=clang CXX=clang++ cmake -S . -B "$build" $(cmake_generator "$build") -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCCVFH_FUZZ=ON -DCCVFH_SANITIZE=ON \
   -DCCVFH_BUILD_TESTS=OFF -DCCVFH_BUILD_BENCHMARKS=OFF >/dev/null
 targets=$(cat fuzz/CMakeLists.txt fuzz/stages.cmake 2>/dev/null | sed -n 's/^ccvfh_fuzz_target(\([a-z_0-9]*\) .*/\1/p' || true)
-cmake --build "$build" -j"$(nproc)" --target $targets
+cmake --build "$build" -j"$(nproc)" --target $targets || { echo "fuzz: the fuzz targets did not build" >&2; exit 3; }
 findings=()
 for t in $targets; do
   corpus=fuzz/corpus/${t#fuzz_}
