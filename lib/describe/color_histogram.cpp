@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/finite_point.hpp"
+
 namespace ccvfh::describe {
 namespace {
 
@@ -48,27 +50,23 @@ Hsv8 rgbToHsv8(std::uint8_t r8, std::uint8_t g8, std::uint8_t b8) {
 }
 
 namespace {
-bool finitePoint(const pcl::PointXYZRGB& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
-}  // namespace
 
-std::vector<float> colorHistogramValueNormalised(const io::Cloud& cloud) {
+std::vector<Hsv8> finiteHsv(const io::Cloud& cloud) {
   std::vector<Hsv8> hsv;
   hsv.reserve(cloud.size());
-  std::array<std::uint32_t, 256> v_count{};
-  for (const auto& p : cloud.points) {
-    if (!finitePoint(p)) continue;
-    hsv.push_back(rgbToHsv8(p.r, p.g, p.b));
-    ++v_count[hsv.back().v];
-  }
+  for (const auto& p : cloud.points)
+    if (io::finitePoint(p)) hsv.push_back(rgbToHsv8(p.r, p.g, p.b));
+  return hsv;
+}
+
+// The three parts of the histogram, V scaled by `value_gain` first (1: as measured). Every point
+// lands once in each part, so each part sums to 100.
+std::vector<float> binned(const std::vector<Hsv8>& hsv, double value_gain) {
   std::vector<float> out(kColorHistogramSize, 0.0f);
   if (hsv.empty()) return out;
-  // The lower median: an exact integer, the same on every machine.
-  std::size_t seen = 0, median = 0;
-  while (median < 255 && (seen += v_count[median]) * 2 < hsv.size()) ++median;
-  const double gain = median > 0 ? 128.0 / median : 1.0;
   std::array<std::uint32_t, kColorHistogramSize> counts{};
   for (const Hsv8& c : hsv) {
-    const auto v = static_cast<std::uint8_t>(std::min(255L, std::lround(c.v * gain)));
+    const auto v = static_cast<std::uint8_t>(std::min(255L, std::lround(c.v * value_gain)));
     ++counts[hueBin(c.h)];
     ++counts[kHueBins + svBin(c.s)];
     ++counts[kHueBins + kSaturationBins + svBin(v)];
@@ -78,23 +76,18 @@ std::vector<float> colorHistogramValueNormalised(const io::Cloud& cloud) {
   return out;
 }
 
-std::vector<float> colorHistogram(const io::Cloud& cloud) {
-  std::array<std::uint32_t, kColorHistogramSize> counts{};
-  std::uint32_t n = 0;
-  for (const auto& p : cloud.points) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    const Hsv8 hsv = rgbToHsv8(p.r, p.g, p.b);
-    ++counts[hueBin(hsv.h)];
-    ++counts[kHueBins + svBin(hsv.s)];
-    ++counts[kHueBins + kSaturationBins + svBin(hsv.v)];
-    ++n;
-  }
-  std::vector<float> out(kColorHistogramSize, 0.0f);
-  if (n == 0) return out;
-  // Every point lands once in each part, so each part sums to 100.
-  const double scale = 100.0 / n;
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(counts[i] * scale);
-  return out;
+}  // namespace
+
+std::vector<float> colorHistogram(const io::Cloud& cloud) { return binned(finiteHsv(cloud), 1.0); }
+
+std::vector<float> colorHistogramValueNormalised(const io::Cloud& cloud) {
+  const std::vector<Hsv8> hsv = finiteHsv(cloud);
+  std::array<std::uint32_t, 256> v_count{};
+  for (const Hsv8& c : hsv) ++v_count[c.v];
+  // The lower median: an exact integer, the same on every machine.
+  std::size_t seen = 0, median = 0;
+  while (median < 255 && (seen += v_count[median]) * 2 < hsv.size()) ++median;
+  return binned(hsv, median > 0 ? 128.0 / median : 1.0);
 }
 
 }  // namespace ccvfh::describe

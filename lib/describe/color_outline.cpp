@@ -1,23 +1,19 @@
 #include "describe/color_outline.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
 
 #include "describe/surface.hpp"
+#include "io/finite_point.hpp"
 
 namespace ccvfh::describe {
-
-namespace {
-bool finite(const pcl::PointXYZRGB& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
-}  // namespace
 
 io::Cloud colorInterior(const io::LoadedCloud& cloud, int pixels) {
   io::Cloud all;
   for (const auto& p : cloud.cloud->points)
-    if (finite(p)) all.push_back(p);
+    if (io::finitePoint(p)) all.push_back(p);
   if (pixels <= 0) return all;
   const Surface s = finiteSurface(cloud, true);
   if (!s.hasPixels() || s.pixel_x.size() != all.size()) return all;

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "io/content_hash.hpp"
+#include "io/finite_point.hpp"
 
 namespace ccvfh::describe {
 
@@ -15,7 +16,7 @@ io::LoadedCloud partialView(const io::LoadedCloud& cloud, const std::string& key
   auto& pts = out.cloud->points;
   float x0 = std::numeric_limits<float>::max(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const auto& p : pts) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    if (!io::finitePoint(p)) continue;
     x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
   }
   if (x0 > x1) return out;  // no finite point: nothing to cut
@@ -25,7 +26,7 @@ io::LoadedCloud partialView(const io::LoadedCloud& cloud, const std::string& key
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::size_t finite = 0;
   for (auto& p : pts) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    if (!io::finitePoint(p)) continue;
     const bool cut = side == 0   ? p.x < x0 + share * (x1 - x0)
                      : side == 1 ? p.x > x1 - share * (x1 - x0)
                                  : p.y > y1 - share * (y1 - y0);

@@ -245,7 +245,6 @@ std::size_t gridCellCount(const TrainOptions& o) {
 
 std::vector<double> scoreGridCells(const io::FeatureTable& t, const TrainOptions& o, const std::string& file,
                                    std::size_t first, std::size_t last, const io::ProgressCallback& progress) {
-  o.check();
   if (first > last || last > gridCellCount(o)) throw std::logic_error("scoreGridCells: cell range out of the grid");
   const GridSearch gs = prepareGridSearch(t, o, file);
   std::vector<double> scores(last - first, 0.0);
@@ -255,7 +254,6 @@ std::vector<double> scoreGridCells(const io::FeatureTable& t, const TrainOptions
 
 SvmClassifier trainClassifier(const io::FeatureTable& t, const TrainOptions& o, const std::string& file,
                               const io::ProgressCallback& progress, const std::vector<double>* cell_scores) {
-  o.check();
   GridSearch gs = prepareGridSearch(t, o, file);
   SvmClassifier& m = gs.model;
   const std::vector<int>& y = gs.y;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "segment/finite_point.hpp"
+#include "io/finite_point.hpp"
 #include "segment/kinect_noise.hpp"
 #include "segment/part_union.hpp"
 
@@ -41,7 +41,7 @@ std::vector<std::vector<int>> mergeOccludedParts(const io::Cloud& cloud, const N
           bool occluded = true, any_front = false;
           for (int g = it->second + 1; g < pos && occluded; ++g) {
             const auto& pg = cloud[line[g]];
-            if (!finitePoint(pg)) continue;
+            if (!io::finitePoint(pg)) continue;
             if (pg.z < front) any_front = true;
             else occluded = false;
           }

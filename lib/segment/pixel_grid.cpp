@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "segment/finite_point.hpp"
+#include "io/finite_point.hpp"
 
 namespace ccvfh::segment {
 namespace {
@@ -28,7 +28,7 @@ std::optional<RecoveredGrid> recoverPixelGrid(const io::Cloud& cloud) {
   constexpr std::size_t kMinPoints = 1000;
   std::vector<int> idx;
   for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (finitePoint(cloud[i]) && cloud[i].z > 0) idx.push_back(static_cast<int>(i));
+    if (io::finitePoint(cloud[i]) && cloud[i].z > 0) idx.push_back(static_cast<int>(i));
   if (idx.size() < kMinPoints) return std::nullopt;
   // Neighbours in a row differ by 1/f in x/z (sometimes by a few pixels, over a hole): the median of
   // the steps between consecutive points on one row is 1/f.

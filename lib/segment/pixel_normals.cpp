@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "segment/finite_point.hpp"
+#include "io/finite_point.hpp"
 
 namespace ccvfh::segment {
 namespace {
@@ -33,7 +33,7 @@ Integral integrate(const io::Cloud& cloud, int u0, int v0, int u1, int v1) {
     Eigen::Vector4d row = Eigen::Vector4d::Zero();
     for (int u = 0; u < in.w; ++u) {
       const auto& p = cloud[(v + v0) * fw + (u + u0)];
-      if (finitePoint(p)) row += Eigen::Vector4d(p.x, p.y, p.z, 1.0);
+      if (io::finitePoint(p)) row += Eigen::Vector4d(p.x, p.y, p.z, 1.0);
       in.s[(v + 1) * W + (u + 1)] = in.s[v * W + (u + 1)] + row;
     }
   }
@@ -66,7 +66,7 @@ NormalImage computeNormals(const io::Cloud& cloud, int r, const std::vector<char
   for (int v = ni.v0; v <= ni.v1; ++v) {
     for (int u = ni.u0; u <= ni.u1; ++u) {
       const auto& p = cloud[v * w + u];
-      if (!finitePoint(p)) continue;
+      if (!io::finitePoint(p)) continue;
       const Eigen::Vector3d c(p.x, p.y, p.z);
       // A side whose mean is far from the centre in depth straddles a jump: use the centre.
       const double jump = 4.0 * r * p.z / 570.3 + 0.02;

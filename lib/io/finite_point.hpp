@@ -1,13 +1,14 @@
 #pragma once
-// NaN marks a pixel without depth in an organised cloud; every organised-path step skips it.
+// NaN marks a point without depth (a pixel of an organised cloud with no return, or a point cut
+// away): every stage skips such points.
 #include <cmath>
 
 #include <pcl/point_types.h>
 
-namespace ccvfh::segment {
+namespace ccvfh::io {
 
 inline bool finitePoint(const pcl::PointXYZRGB& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
 
-}  // namespace ccvfh::segment
+}  // namespace ccvfh::io
