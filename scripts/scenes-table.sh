@@ -62,11 +62,11 @@ seg_out="$out/segments/all"  # a single scene is written into the folder itself:
 segment_frames() {
   local mine=$out/frames.txt
   if [[ $# -eq 2 ]]; then
-    step "segment frames $1/$2" "$out/segments/shard-$1-of-$2" write_stamp "$out/segments/shard-$1-of-$2" \
+    step "segment frames $1/$2" "$out/segments/shard-$1-of-$2" stamped "$out/segments/shard-$1-of-$2" \
       ccvfh-segment -q "${pngs[@]}" --shard "$1/$2" --jobs "$jobs" --method "$method" --seed "$seed" "${camera_args[@]}" \
       ${SEGMENT_ARGS:-} --output "$seg_out"
     mine=$out/segments/shard-$1-of-$2.frames
-    LC_ALL=C sort -k2 "$out/frames.txt" | sed -n "$((nframes * $1 / $2 + 1)),$((nframes * ($1 + 1) / $2))p" > "$mine"
+    LC_ALL=C sort -k2 "$out/frames.txt" | shard_slice "$1" "$2" > "$mine"
   else
     step "segment $nframes frames" "$seg_out" ccvfh-segment -q "${pngs[@]}" --jobs "$jobs" --method "$method" \
       --seed "$seed" "${camera_args[@]}" ${SEGMENT_ARGS:-} --output "$seg_out"
@@ -77,7 +77,6 @@ segment_frames() {
   while read -r n png; do printf '%s\0%s\0' "$n" "$png"; done < "$mine" \
     | xargs -0 -r -n2 -P "$jobs" bash -c 'match_frame "$1" "$2"' _
 }
-write_stamp() { local stamp=$1; shift; "$@"; echo "done" > "$stamp"; }
 match_frame() {
   local n=$1 png=$2 dir
   dir="$out/segments/all/$(basename "$png" .png)"
@@ -175,11 +174,6 @@ case ${PART:-all} in
   all) segment_frames; finish ;;
   segment) task_shard 1; segment_frames "$task_index" "$SHARDS" ;;
   describe) task_shard "${#descriptors[@]}"; SHARD=$task_index describe "${descriptors[$task_group]}" ;;
-  finish)
-    [[ ${SHARDS:-} =~ ^[1-9][0-9]*$ ]] || die "PART=finish needs SHARDS=N"
-    for ((i = 0; i < SHARDS; i++)); do
-      [[ -f $out/segments/shard-$i-of-$SHARDS ]] || die "segment frames $i/$SHARDS is missing (see its job's log)"
-    done
-    MERGE=1 finish ;;
+  finish) require_stamps "segment frames" "$out/segments"; MERGE=1 finish ;;
   *) die "PART=$PART: expected segment, describe or finish" ;;
 esac

@@ -44,9 +44,9 @@ segment() {
   local mine
   if [[ $# -eq 2 ]]; then
     log "segmenting scenes $1/$2 of ${#scene_pcds[@]} ($method)"
-    step "segment scenes $1/$2" "$out/segments/shard-$1-of-$2" segment_shard "$out/segments/shard-$1-of-$2" \
+    step "segment scenes $1/$2" "$out/segments/shard-$1-of-$2" stamped "$out/segments/shard-$1-of-$2" \
       ccvfh-segment -q "${scene_pcds[@]}" --shard "$1/$2" --jobs "$jobs" --method "$method" --seed "$seed" --output "$seg_out"
-    mine=$(sed -n "$(shard_lines "$1" "$2" "${#scene_pcds[@]}")p" "$out/scenes.txt")
+    mine=$(shard_slice "$1" "$2" < "$out/scenes.txt")
   else
     log "segmenting ${#scene_pcds[@]} scenes ($method)"
     step "segment ${#scene_pcds[@]} scenes" "$seg_out" ccvfh-segment -q "${scene_pcds[@]}" --jobs "$jobs" \
@@ -57,14 +57,6 @@ segment() {
   export out scenes PIPELINE_NAME FORCE PATH
   [[ -z $mine ]] || xargs -P "$jobs" -I{} bash -c 'match_scene "$1"' _ {} <<<"$mine"
 }
-segment_shard() {
-  local stamp=$1
-  shift
-  "$@"
-  echo "segmented" > "$stamp"
-}
-# sed's line range FIRST,LAST of shard I of N over COUNT lines (io::shardRange's slice).
-shard_lines() { local i=$1 n=$2 c=$3; echo "$((c * i / n + 1)),$((c * (i + 1) / n))"; }
 match_scene() {
   local pcd=$1 name
   name=$(basename "$pcd" .pcd)
@@ -110,11 +102,6 @@ case ${PART:-all} in
   describe-train|describe-scenes)
     task_shard "${#descriptors[@]}"
     SHARD=$task_index "${PART/-/_}" "${descriptors[$task_group]}" ;;
-  finish)
-    [[ ${SHARDS:-} =~ ^[1-9][0-9]*$ ]] || die "PART=finish needs SHARDS=N"
-    for ((i = 0; i < SHARDS; i++)); do
-      [[ -f $out/segments/shard-$i-of-$SHARDS ]] || die "segment scenes $i/$SHARDS is missing (see its job's log)"
-    done
-    MERGE=1 everything ;;
+  finish) require_stamps "segment scenes" "$out/segments"; MERGE=1 everything ;;
   *) die "PART=$PART: expected segment, describe-train, describe-scenes or finish" ;;
 esac

@@ -36,19 +36,39 @@ require_tools() {
 # For PART=... runs of a sharded pipeline (one cluster array task each). TASK (default
 # $SLURM_ARRAY_TASK_ID) numbers GROUPS x SHARDS tasks: task_group = TASK / SHARDS (which
 # descriptor, say), task_index = TASK % SHARDS (which shard of it).
+require_shards() {
+  [[ ${SHARDS:-} =~ ^[1-9][0-9]*$ ]] || die "PART=$PART needs SHARDS=N (N >= 1), not '${SHARDS:-}'"
+}
 task_shard() {
   local groups=$1 task=${TASK:-${SLURM_ARRAY_TASK_ID:-}}
-  [[ ${SHARDS:-} =~ ^[1-9][0-9]*$ ]] || die "PART=$PART needs SHARDS=N (N >= 1), not '${SHARDS:-}'"
+  require_shards
   [[ $task =~ ^[0-9]+$ ]] && (( task < groups * SHARDS )) \
     || die "PART=$PART needs TASK (or SLURM_ARRAY_TASK_ID) in 0..$((groups * SHARDS - 1)), not '$task'"
   task_group=$((task / SHARDS)) task_index=$((task % SHARDS))
 }
 task_group() {
   local groups=$1 task=${TASK:-${SLURM_ARRAY_TASK_ID:-}}
-  [[ ${SHARDS:-} =~ ^[1-9][0-9]*$ ]] || die "PART=$PART needs SHARDS=N (N >= 1), not '${SHARDS:-}'"
+  require_shards
   [[ $task =~ ^[0-9]+$ ]] && (( task < groups )) \
     || die "PART=$PART needs TASK (or SLURM_ARRAY_TASK_ID) in 0..$((groups - 1)), not '$task'"
   task_group=$task
+}
+
+# A segmentation shard writes into the folder every shard shares, so its step output is a stamp
+# of its own: stamped STAMP COMMAND... runs COMMAND, then writes STAMP. require_stamps LABEL DIR
+# stops (naming the shard) unless DIR holds the stamp shard-I-of-N of every shard.
+stamped() { local stamp=$1; shift; "$@"; echo "done" > "$stamp"; }
+require_stamps() {
+  local label=$1 dir=$2 i
+  require_shards
+  for ((i = 0; i < SHARDS; i++)); do
+    [[ -f $dir/shard-$i-of-$SHARDS ]] || die "$label $i/$SHARDS is missing (see its job's log)"
+  done
+}
+# shard_slice I N: the lines of stdin that shard I of N takes, floor(n I / N) to floor(n (I + 1) / N)
+# (the slice io::shardRange gives the tools); none when the slice is empty.
+shard_slice() {
+  awk -v i="$1" -v n="$2" '{ line[NR] = $0 } END { for (k = int(NR * i / n) + 1; k <= int(NR * (i + 1) / n); k++) print line[k] }'
 }
 
 # describe_step LABEL OUTPUT DESCRIPTOR ARG...: `ccvfh-describe ARG... --descriptor DESCRIPTOR`

@@ -94,6 +94,46 @@ TEST(PipelineScripts, Table2RunsOnAUsersCapturesAndScenes) {
   EXPECT_EQ(test::readText(dir / "log").find("run  "), std::string::npos) << test::readText(dir / "log");
 }
 
+// scripts/table2.sh's parts run one by one, as cluster tasks would, with more shards than scenes
+// (so some slices are empty): the same files as the whole run in another folder.
+TEST(PipelineScripts, Table2PartsWithMoreShardsThanScenesWriteWhatTheWholeRunWrites) {
+  ScratchDir dir;
+  ASSERT_EQ(test::runTool("ccvfh-synth", "-q objects --set table2 --frames-per-video 2 --instances 1 --output " +
+                                             shellQuote((dir / "captures").string())).exit_code, 0);
+  ASSERT_EQ(test::runTool("ccvfh-synth", "-q scenes --count 3 --seed 4 --output " + shellQuote((dir / "scenes").string()))
+                .exit_code, 0);
+  // Each run in a folder of its own with the output folder "out": ids and paths then read the same.
+  const auto run = [&](const std::string& where, const std::string& env) {
+    fs::create_directories(dir / where);
+    return sh("cd " + shellQuote((dir / where).string()) + " && BIN=" + shellQuote(CCVFH_TOOL_DIR) +
+              " TRAIN_ARGS='--folds 2' JOBS=1 " + env + " " + shellQuote(std::string(CCVFH_SOURCE_DIR) + "/scripts/table2.sh") +
+              " " + shellQuote((dir / "captures").string()) + " " + shellQuote((dir / "scenes").string()) + " out >" +
+              shellQuote((dir / "log").string()) + " 2>&1");
+  };
+  ASSERT_EQ(run("whole", ""), 0) << test::readText(dir / "log");
+  const int shards = 7;
+  for (int t = 0; t < shards; ++t) {
+    ASSERT_EQ(run("parts", "PART=segment SHARDS=7 TASK=" + std::to_string(t)), 0) << test::readText(dir / "log");
+    // Shard 0 of 7 over 3 scenes is empty: it segments nothing and matches nothing.
+    if (t == 0) {
+      EXPECT_EQ(test::readText(dir / "log").find("run  match"), std::string::npos) << test::readText(dir / "log");
+    }
+  }
+  for (const char* part : {"describe-train", "describe-scenes"})
+    for (int t = 0; t < 2 * shards; ++t)
+      ASSERT_EQ(run("parts", std::string("PART=") + part + " SHARDS=7 TASK=" + std::to_string(t)), 0)
+          << test::readText(dir / "log");
+  ASSERT_EQ(run("parts", "PART=finish SHARDS=7"), 0) << test::readText(dir / "log");
+  std::size_t compared = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "whole" / "out")) {
+    if (!e.is_regular_file() || e.path().extension() == ".step") continue;
+    const fs::path rel = fs::relative(e.path(), dir / "whole" / "out");
+    EXPECT_EQ(test::readText(e.path()), test::readText(dir / "parts" / "out" / rel)) << rel;
+    ++compared;
+  }
+  EXPECT_GT(compared, 30u);
+}
+
 // Issue 14's study (docs/scenes.md) on a tiny set: every row ends in the one comparison table.
 TEST(PipelineScripts, Table2StudyRunsEveryRow) {
   ScratchDir dir;
