@@ -130,9 +130,18 @@ function(ccvfh_needs_modules target)
   endif()
 endfunction()
 
+# ccvfh_sanitizer_options(TARGET): the sanitizer runtime's defaults for one executable
+# (cmake/sanitizer_default_options.cpp says why); nothing without CCVFH_SANITIZE.
+function(ccvfh_sanitizer_options target)
+  if(CCVFH_SANITIZE)
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/sanitizer_default_options.cpp)
+  endif()
+endfunction()
+
 function(ccvfh_tool name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  ccvfh_sanitizer_options(${name})
   ccvfh_needs_modules(${name})
   target_compile_options(${name} PRIVATE ${CCVFH_WARNINGS})
   target_link_libraries(${name} PRIVATE ccvfh_tool_support ${ARG_DEPENDS})
