@@ -64,11 +64,14 @@ find_package(JPEG REQUIRED)
 # Debian's libmatio-dev ships a pkg-config file but no CMake config.
 find_path(MATIO_INCLUDE_DIR matio.h REQUIRED)
 find_library(MATIO_LIBRARY NAMES matio REQUIRED)
+# PCD "binary_compressed" is LZF; Debian's liblzf-dev has neither a CMake config nor pkg-config.
+find_path(LZF_INCLUDE_DIR liblzf/lzf.h REQUIRED)
+find_library(LZF_LIBRARY NAMES lzf REQUIRED)
 
 # PCL's config exports include dirs and definitions as variables, not as a target. We link the
 # PCL modules we use by name rather than ${PCL_LIBRARIES}, which also drags in VTK, OpenNI and
-# libusb. pcl_io is absent: lib/io reads (bounds-checked, see pcd_header.hpp) and writes PCD
-# itself. Tests and benchmarks that compare against stock PCL I/O link ccvfh_pcl_io.
+# libusb. pcl_io is absent: lib/io reads (bounds-checked, see pcd_header.hpp; LZF through liblzf)
+# and writes PCD itself. Tests and benchmarks that compare against stock PCL I/O link ccvfh_pcl_io.
 add_library(ccvfh_pcl INTERFACE)
 target_include_directories(ccvfh_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
 target_link_libraries(ccvfh_pcl INTERFACE

@@ -14,6 +14,7 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-ml-dev
   libcli11-dev nlohmann-json3-dev libspdlog-dev
   libpng-dev libjpeg62-turbo-dev libmatio-dev   # RGB-D pairs (PNG/JPEG) and Washington Scenes .mat labels
+  liblzf-dev                                    # PCD binary_compressed
   libgtest-dev libbenchmark-dev
   liborocos-kdl-dev             # KDL: IK baseline in bench/grasp and FK cross-check in tests/lib/grasp
 )

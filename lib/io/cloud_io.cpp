@@ -7,13 +7,14 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <sstream>
 
+#include <liblzf/lzf.h>
 
 #include "io/atomic_file.hpp"
 #include "io/file_bytes.hpp"
 #include "io/input_error.hpp"
-#include "io/lzf_decompress.hpp"
 #include "io/pcd_header.hpp"
 #include "io/rgbd_pair.hpp"
 
@@ -80,41 +81,71 @@ bool storeToken(const char* begin, const char* line_end, const PcdField& f, unsi
   return storeTokenSlow(begin, f, dst);
 }
 
-// Converts the data section of any PCD encoding into a packed array-of-structs buffer.
-std::vector<unsigned char> decodeData(const std::string& bytes, const PcdHeader& h, const fs::path& path) {
+// The decoded data section: field f of point i starts at base + column[f].offset + i * column[f].stride.
+// "binary" is read where it lies in the file's bytes, and "binary_compressed" where LZF put it
+// (one field after another): copying either into a packed point layout first cost a 6 MB buffer
+// and a pass over it for each mOSD frame, a tenth of ccvfh-segment's whole process.
+struct PointData {
+  struct Column {
+    std::size_t offset = 0, stride = 0;
+  };
+  std::unique_ptr<unsigned char[]> owned;  // the decoded bytes unless base points into the file
+  const unsigned char* base = nullptr;
+  std::vector<Column> column;
+  const unsigned char* at(int field, std::size_t i) const {
+    const Column& c = column[static_cast<std::size_t>(field)];
+    return base + c.offset + i * c.stride;
+  }
+  std::size_t stride(int field) const { return column[static_cast<std::size_t>(field)].stride; }
+};
+
+bool isFloat32(const PcdField& f) { return f.type == 'F' && f.size == 4; }
+
+float readFloat32(const unsigned char* p) {
+  float v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
+// Decodes the data section of any PCD encoding; `bytes` must outlive the result.
+PointData decodeData(const std::string& bytes, const PcdHeader& h, const fs::path& path) {
   const std::size_t n = h.points;
-  std::vector<unsigned char> aos(n * h.point_step);
+  const std::size_t size = n * h.point_step;
   const char* data = bytes.data() + h.data_offset;
   const std::size_t available = bytes.size() - h.data_offset;
+  PointData out;
+  for (const auto& f : h.fields) out.column.push_back({f.offset, h.point_step});
   if (h.data == "binary") {
-    if (available < aos.size())
+    if (available < size)
       throw InputError(path, "is truncated: the header promises " + std::to_string(n) + " points (" +
-                                 std::to_string(aos.size()) + " bytes) but only " + std::to_string(available) +
+                                 std::to_string(size) + " bytes) but only " + std::to_string(available) +
                                  " bytes follow", "re-export or re-download the file");
-    if (!aos.empty()) std::memcpy(aos.data(), data, aos.size());  // no memcpy from/to null for 0 points
+    out.base = reinterpret_cast<const unsigned char*>(data);
   } else if (h.data == "binary_compressed") {
     if (available < 8) throw InputError(path, "is truncated inside its compressed block", "re-export the file");
     std::uint32_t csize = 0, usize = 0;
     std::memcpy(&csize, data, 4);
     std::memcpy(&usize, data + 4, 4);
-    if (usize != aos.size())
+    if (usize != size)
       throw InputError(path, "compressed block size does not match the header", "the file is corrupt");
     if (csize > available - 8) throw InputError(path, "is truncated inside its compressed block", "re-export the file");
-    std::vector<unsigned char> soa(aos.size());
-    if (!aos.empty()) {
-      const std::size_t got =
-          lzfDecompress(reinterpret_cast<const unsigned char*>(data) + 8, csize, soa.data(), usize);
+    out.owned.reset(new unsigned char[size > 0 ? size : 1]);  // every byte is written or refused below
+    if (size > 0) {
+      // liblzf checks every reference against both buffers (CHECK_INPUT, on in Debian's build).
+      const unsigned got = lzf_decompress(data + 8, csize, out.owned.get(), usize);
       if (got != usize) throw InputError(path, "compressed data is corrupt", "re-export the file");
     }
-    // binary_compressed stores each field for all points, one field after another.
-    std::size_t base = 0;
-    for (const auto& f : h.fields) {
-      const std::size_t fb = static_cast<std::size_t>(f.size) * f.count;
-      for (std::size_t i = 0; i < n; ++i)
-        std::memcpy(aos.data() + i * h.point_step + f.offset, soa.data() + base + i * fb, fb);
-      base += fb * n;
+    std::size_t start = 0;
+    for (std::size_t k = 0; k < h.fields.size(); ++k) {
+      const std::size_t fb = static_cast<std::size_t>(h.fields[k].size) * h.fields[k].count;
+      out.column[k] = {start, fb};
+      start += fb * n;
     }
+    out.base = out.owned.get();
   } else {  // ascii
+    out.owned.reset(new unsigned char[size > 0 ? size : 1]());
+    out.base = out.owned.get();
+    unsigned char* aos = out.owned.get();
     std::string text(data, available);
     text.push_back('\n');  // every row, the last one too, now ends in a newline
     std::size_t pos = 0, row = 0;
@@ -127,7 +158,7 @@ std::vector<unsigned char> decodeData(const std::string& bytes, const PcdHeader&
       text[eol] = '\0';
       const char* cur = text.c_str() + pos;
       const char* line_end = text.c_str() + eol;
-      unsigned char* dst = aos.data() + row * h.point_step;
+      unsigned char* dst = aos + row * h.point_step;
       for (const auto& f : h.fields) {
         for (std::uint32_t c = 0; c < f.count; ++c) {
           while (*cur == ' ' || *cur == '\t') ++cur;
@@ -141,7 +172,7 @@ std::vector<unsigned char> decodeData(const std::string& bytes, const PcdHeader&
       ++row;
     }
   }
-  return aos;
+  return out;
 }
 
 double readNumber(const unsigned char* p, const PcdField& f) {
@@ -183,7 +214,7 @@ LoadedCloud parseCloud(const std::string& bytes, const std::string& name) {
   if (irgb < 0) irgb = h.fieldIndex("rgba");
   const int ilabel = h.fieldIndex("label");
   const int ipx = h.fieldIndex("imX"), ipy = h.fieldIndex("imY");
-  const std::vector<unsigned char> aos = decodeData(bytes, h, path);
+  const PointData data = decodeData(bytes, h, path);
 
   LoadedCloud out;
   out.has_pixels = ipx >= 0 && ipy >= 0;
@@ -195,23 +226,36 @@ LoadedCloud parseCloud(const std::string& bytes, const std::string& name) {
   out.has_labels = ilabel >= 0;
   out.cloud.reset(new Cloud);
   Cloud& c = *out.cloud;
-  c.resize(h.points);
+  // Filled by push_back, not resize: one pass over the 10 MB of a Kinect frame, not two.
+  c.points.reserve(h.points);
   c.width = h.width;
   c.height = h.height;
   c.is_dense = true;
   if (out.has_labels) out.labels.resize(h.points);
   if (out.has_pixels) { out.pixel_x.resize(h.points); out.pixel_y.resize(h.points); }
   const float nan = std::numeric_limits<float>::quiet_NaN();
+  // Float x, y, z (what every Kinect tool writes) are read as floats: the same values as through
+  // readNumber's double, at a third of the cost (the loop was half of loading an mOSD frame).
+  const bool xyz_float = isFloat32(h.fields[ix]) && isFloat32(h.fields[iy]) && isFloat32(h.fields[iz]);
+  const unsigned char* xs = data.at(ix, 0);
+  const unsigned char* ys = data.at(iy, 0);
+  const unsigned char* zs = data.at(iz, 0);
+  const std::size_t x_stride = data.stride(ix), y_stride = data.stride(iy), z_stride = data.stride(iz);
   for (std::size_t i = 0; i < h.points; ++i) {
-    const unsigned char* p = aos.data() + i * h.point_step;
-    double x = readNumber(p + h.fields[ix].offset, h.fields[ix]);
-    double y = readNumber(p + h.fields[iy].offset, h.fields[iy]);
-    double z = readNumber(p + h.fields[iz].offset, h.fields[iz]);
+    double x, y, z;
+    if (xyz_float) {
+      x = readFloat32(xs + i * x_stride);
+      y = readFloat32(ys + i * y_stride);
+      z = readFloat32(zs + i * z_stride);
+    } else {
+      x = readNumber(data.at(ix, i), h.fields[ix]);
+      y = readNumber(data.at(iy, i), h.fields[iy]);
+      z = readNumber(data.at(iz, i), h.fields[iz]);
+    }
     if (washington) { const double depth = y; y = -z; z = depth; }
-    pcl::PointXYZRGB& q = c[i];
+    pcl::PointXYZRGB& q = c.points.emplace_back();
     // Values beyond float range are as unusable as NaN; treating them so keeps them out of histograms.
-    const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && std::abs(x) < 1e30 &&
-                        std::abs(y) < 1e30 && std::abs(z) < 1e30;
+    const bool finite = std::abs(x) < 1e30 && std::abs(y) < 1e30 && std::abs(z) < 1e30;  // false for NaN too
     if (finite) {
       q.x = static_cast<float>(x); q.y = static_cast<float>(y); q.z = static_cast<float>(z);
       ++out.finite_points;
@@ -219,21 +263,37 @@ LoadedCloud parseCloud(const std::string& bytes, const std::string& name) {
       q.x = q.y = q.z = nan;
       c.is_dense = false;
     }
-    if (irgb >= 0) {
-      const std::uint32_t rgb = readBits32(p + h.fields[irgb].offset, h.fields[irgb]);
+    if (irgb < 0) q.r = q.g = q.b = 255;
+  }
+  if (irgb >= 0) {
+    const PcdField& f = h.fields[irgb];
+    const bool four = f.size >= 4;  // a fixed-size copy, not memcpy's call for f.size bytes
+    for (std::size_t i = 0; i < h.points; ++i) {
+      std::uint32_t rgb;
+      if (four) std::memcpy(&rgb, data.at(irgb, i), 4);
+      else rgb = readBits32(data.at(irgb, i), f);
+      pcl::PointXYZRGB& q = c[i];
       q.r = static_cast<std::uint8_t>((rgb >> 16) & 0xff);
       q.g = static_cast<std::uint8_t>((rgb >> 8) & 0xff);
       q.b = static_cast<std::uint8_t>(rgb & 0xff);
-    } else {
-      q.r = q.g = q.b = 255;
     }
-    if (out.has_labels) {
-      const double l = readNumber(p + h.fields[ilabel].offset, h.fields[ilabel]);
+  }
+  if (out.has_labels) {
+    const PcdField& f = h.fields[ilabel];
+    const bool u32 = f.type == 'U' && f.size == 4;  // mOSD's labels: every value is a label
+    for (std::size_t i = 0; i < h.points; ++i) {
+      if (u32) {
+        std::memcpy(&out.labels[i], data.at(ilabel, i), 4);
+        continue;
+      }
+      const double l = readNumber(data.at(ilabel, i), f);
       out.labels[i] = (std::isfinite(l) && l >= 0 && l < 4294967296.0) ? static_cast<std::uint32_t>(l) : 0;
     }
-    if (out.has_pixels) {
-      const double px = readNumber(p + h.fields[ipx].offset, h.fields[ipx]);
-      const double py = readNumber(p + h.fields[ipy].offset, h.fields[ipy]);
+  }
+  if (out.has_pixels) {
+    for (std::size_t i = 0; i < h.points; ++i) {
+      const double px = readNumber(data.at(ipx, i), h.fields[ipx]);
+      const double py = readNumber(data.at(ipy, i), h.fields[ipy]);
       out.pixel_x[i] = (std::isfinite(px) && std::abs(px) < 1e6) ? static_cast<std::int32_t>(std::lround(px)) : -1;
       out.pixel_y[i] = (std::isfinite(py) && std::abs(py) < 1e6) ? static_cast<std::int32_t>(std::lround(py)) : -1;
     }
@@ -247,13 +307,13 @@ LabelImage loadLabels(const fs::path& path) {
   const PcdHeader h = parsePcdHeader(bytes, path.string());
   const int il = h.fieldIndex("label");
   if (il >= 0 && (h.fieldIndex("x") < 0 || h.fieldIndex("y") < 0 || h.fieldIndex("z") < 0)) {
-    const std::vector<unsigned char> aos = decodeData(bytes, h, path);
+    const PointData data = decodeData(bytes, h, path);
     LabelImage li;
     li.width = h.width;
     li.height = h.height;
     li.labels.resize(h.points);
     for (std::size_t i = 0; i < h.points; ++i) {
-      const double l = readNumber(aos.data() + i * h.point_step + h.fields[il].offset, h.fields[il]);
+      const double l = readNumber(data.at(il, i), h.fields[il]);
       li.labels[i] = (std::isfinite(l) && l >= 0 && l < 4294967296.0) ? static_cast<std::uint32_t>(l) : 0;
     }
     return li;
@@ -269,7 +329,7 @@ LabelImage loadLabels(const fs::path& path) {
 
 namespace {
 
-// Binary PCD writer of our own (see lzf_decompress.hpp for why not pcl_io); PCL reads it back. Layout per the PCD
+// Binary PCD writer of our own (pcl_io would bring VTK and OpenNI into every tool); PCL reads it back. Layout per the PCD
 // spec: an ASCII header, then width*height packed records.
 template <typename Record>
 void writeBinaryPcd(const fs::path& path, const char* fields_lines, std::uint32_t width, std::uint32_t height,
