@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <exception>
 
+#include <malloc.h>
+
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -32,6 +34,12 @@ void addCommonOptions(CLI::App& app) {
 
 int runTool(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
   g_start = std::chrono::steady_clock::now();
+  // A Kinect frame passes through buffers of 1 to 10 MB (file, decoded fields, cloud, normals,
+  // integral image). Above glibc's default 128 kB threshold each is a fresh mmap, and the kernel
+  // zeroes every page of it again: a third of ccvfh-segment's time on one mOSD frame was page
+  // faults. Kept in the heap (up to glibc's 32 MB maximum), a freed buffer serves the next one.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   const std::string name = app.get_name();
   try {
     app.parse(argc, argv);
