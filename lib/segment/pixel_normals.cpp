@@ -40,6 +40,27 @@ Integral integrate(const io::Cloud& cloud, int u0, int v0, int u1, int v1) {
   return in;
 }
 
+// Pixels with a wanted pixel at most `margin` away in their row or column. The removed table is
+// most of a frame, and no caller asks for a normal farther from a kept pixel than that.
+std::vector<char> nearWanted(const std::vector<char>& wanted, int w, int h, int margin) {
+  std::vector<char> near(wanted.size(), 0);
+  auto sweep = [&](int start, int step, int count) {
+    int last = -margin - 1;  // position of the latest wanted pixel seen
+    for (int k = 0; k < count; ++k) {
+      if (wanted[start + k * step]) last = k;
+      if (k - last <= margin) near[start + k * step] = 1;
+    }
+    last = count + margin;
+    for (int k = count - 1; k >= 0; --k) {
+      if (wanted[start + k * step]) last = k;
+      if (last - k <= margin) near[start + k * step] = 1;
+    }
+  };
+  for (int v = 0; v < h; ++v) sweep(v * w, 1, w);
+  for (int u = 0; u < w; ++u) sweep(u, w, h);
+  return near;
+}
+
 }  // namespace
 
 NormalImage computeNormals(const io::Cloud& cloud, int r, const std::vector<char>& wanted, int margin) {
@@ -63,8 +84,10 @@ NormalImage computeNormals(const io::Cloud& cloud, int r, const std::vector<char
   // The sums need the window's own neighbours too.
   const Integral in = integrate(cloud, std::max(0, ni.u0 - r), std::max(0, ni.v0 - r), std::min(w - 1, ni.u1 + r),
                                 std::min(h - 1, ni.v1 + r));
+  const std::vector<char> near = nearWanted(wanted, w, h, margin);
   for (int v = ni.v0; v <= ni.v1; ++v) {
     for (int u = ni.u0; u <= ni.u1; ++u) {
+      if (!near[v * w + u]) continue;
       const auto& p = cloud[v * w + u];
       if (!io::finitePoint(p)) continue;
       const Eigen::Vector3d c(p.x, p.y, p.z);

@@ -32,7 +32,8 @@ struct NormalImage {
 // cost does not depend on the window (the idea of PCL's IntegralImageNormalEstimation
 // AVERAGE_3D_GRADIENT, Holzer et al. 2012; written here, not copied). Window points farther
 // than a depth-jump from the centre are not averaged in (they belong to another surface).
-// Normals are computed inside the bounding box of the `wanted` pixels grown by `margin`.
+// Normals are computed at the `wanted` pixels and at those at most `margin` pixels from one along
+// their row or column; every other pixel is not valid.
 NormalImage computeNormals(const io::Cloud& cloud, int half_window, const std::vector<char>& wanted, int margin);
 
 

@@ -57,6 +57,13 @@ std::optional<Eigen::Vector4f> fitPlane(const io::Cloud& cloud, const std::vecto
   std::shuffle(scoring.begin(), scoring.end(), rng);
   const std::size_t score_n = std::min<std::size_t>(scoring.size(), 3000);
   scoring.resize(score_n);
+  // The scoring points' positions and bands, gathered once: every hypothesis tests the same 3000.
+  std::vector<Eigen::Vector3f> score_pos(score_n);
+  std::vector<float> score_band(score_n);
+  for (std::size_t k = 0; k < score_n; ++k) {
+    score_pos[k] = pos(cloud, scoring[k]);
+    score_band[k] = planeBand(opt, score_pos[k].z());
+  }
   std::uniform_int_distribution<std::size_t> pick(0, candidates.size() - 1);
 
   Eigen::Vector4f best = Eigen::Vector4f::Zero();
@@ -70,7 +77,8 @@ std::optional<Eigen::Vector4f> fitPlane(const io::Cloud& cloud, const std::vecto
     if (!(len > 1e-9f)) continue;  // degenerate (collinear or repeated) sample
     const Eigen::Vector4f h = orientTowardsCamera(n / len, a);
     std::size_t score = 0;
-    for (int i : scoring) score += inBand(h, pos(cloud, i), opt);
+    for (std::size_t k = 0; k < score_n; ++k)
+      score += std::abs(h.head<3>().dot(score_pos[k]) + h[3]) <= score_band[k];
     if (score > best_score) { best_score = score; best = h; }
   }
   if (best_score < 3) return std::nullopt;
