@@ -10,7 +10,7 @@ set -euo pipefail
 packages=(
   cmake g++ make ninja-build
   libpcl-dev                    # PCL 1.13 (pulls Eigen, FLANN, Boost, VTK headers it includes)
-  libeigen3-dev
+  libeigen3-dev libboost-dev      # Boost.Geometry (segment footprints), header-only
   libopencv-core-dev libopencv-imgproc-dev libopencv-ml-dev
   libcli11-dev nlohmann-json3-dev libspdlog-dev
   libpng-dev libjpeg62-turbo-dev libmatio-dev   # RGB-D pairs (PNG/JPEG) and Washington Scenes .mat labels

@@ -6,7 +6,7 @@
 #include "io/input_error.hpp"
 #include "io/parallel_for.hpp"
 #include "segment/segmentation.hpp"
-#include "segment/overlay.hpp"
+#include "segment/overlay_module.hpp"
 #include "segment/segments_file.hpp"
 
 namespace ccvfh::segment {
@@ -42,6 +42,9 @@ std::vector<SceneOutcome> segmentScenes(const std::vector<SceneJob>& jobs, const
                                         const SceneBatchOptions& batch, const io::ProgressCallback& progress) {
   opt.check();
   batch.check();
+  // A missing overlay module stops the batch before anything is written, not after each scene's
+  // segments.
+  if (std::any_of(jobs.begin(), jobs.end(), [](const SceneJob& j) { return !j.overlay.empty(); })) overlayModule();
   std::vector<SceneOutcome> out(jobs.size());
   io::parallelFor(jobs.size(), static_cast<int>(batch.jobs), [&](std::size_t i) {
     SceneOutcome& o = out[i];
@@ -56,7 +59,7 @@ std::vector<SceneOutcome> segmentScenes(const std::vector<SceneJob>& jobs, const
       }
       const SceneInput input{o.scene, &loaded};
       writeSegmentation(jobs[i].output, input, opt, seg, batch.tool);
-      if (!jobs[i].overlay.empty()) writeOverlay(jobs[i].overlay, *loaded.cloud, seg);
+      if (!jobs[i].overlay.empty()) overlayModule().write_overlay(jobs[i].overlay, *loaded.cloud, seg, {});
       o.objects = seg.objects.size();
       o.planes = seg.planes.size();
       o.method = seg.method;

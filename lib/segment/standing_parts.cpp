@@ -4,8 +4,8 @@
 #include <cmath>
 #include <map>
 
-#include <opencv2/imgproc.hpp>
 
+#include "segment/footprint_polygon.hpp"
 #include "segment/part_union.hpp"
 
 namespace ccvfh::segment {
@@ -55,7 +55,7 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
       }
     }
   auto footprint = [&](const std::vector<int>& part) {
-    std::vector<cv::Point2f> pts;
+    std::vector<Eigen::Vector2f> pts;
     pts.reserve(part.size());
     for (int i : part) {
       const Eigen::Vector3f p = cloud[i].getVector3fMap();
@@ -93,11 +93,9 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
     if (!standing[pair.first] || !standing[pair.second]) continue;
     const int big = parts[pair.first].size() >= parts[pair.second].size() ? pair.first : pair.second;
     const int small = big == pair.first ? pair.second : pair.first;
-    std::vector<cv::Point2f> hull;
-    cv::convexHull(footprint(parts[big]), hull);
-    std::size_t inside = 0;
+    const std::vector<Eigen::Vector2f> hull = convexHull(footprint(parts[big]));
     const auto pts = footprint(parts[small]);
-    for (const auto& p : pts) inside += cv::pointPolygonTest(hull, p, false) >= 0;
+    const std::size_t inside = countCovered(pts, hull);
     // Two solid objects cannot share floor space: a part standing inside another's footprint is
     // its inside (a bowl's inner wall, a bottle's grip), not a second object.
     // An open container's inside and outside end at the same rim (see the header for the caveat).

@@ -4,8 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include <opencv2/imgproc.hpp>
-
+#include "segment/footprint_polygon.hpp"
 #include "segment/kinect_noise.hpp"
 #include "segment/part_union.hpp"
 #include "segment/plane_fit.hpp"
@@ -52,23 +51,18 @@ std::vector<Eigen::Vector2f> supportHull(const io::Cloud& cloud, const std::vect
   for (int g = 0; g < gw * gh; ++g)
     if (inlier[pixel(g % gw, g / gw)]) largest = std::max(largest, ++size[uf.find(g)]);
   const int floor = std::min(largest, min_region / (s * s));
-  std::vector<cv::Point2f> pts;
+  std::vector<Eigen::Vector2f> pts;
   for (int g = 0; g < gw * gh; ++g)
     if (inlier[pixel(g % gw, g / gw)] && size[uf.find(g)] >= floor) {
       const Eigen::Vector3f p = cloud[pixel(g % gw, g / gw)].getVector3fMap();
       pts.emplace_back(e1.dot(p), e2.dot(p));
     }
-  std::vector<cv::Point2f> hull;
+  std::vector<Eigen::Vector2f> out;
   if (pts.size() >= 3) {
-    cv::convexHull(pts, hull, /*clockwise=*/false);
     // A few vertices do: within 5 mm of the hull is far inside the 2 cm margin, and every point
     // of every part is tested against every edge.
-    std::vector<cv::Point2f> simple;
-    cv::approxPolyDP(hull, simple, 0.005, /*closed=*/true);
-    if (simple.size() >= 3) hull = std::move(simple);
+    out = simplifyPolygon(convexHull(pts), 0.005);
   }
-  std::vector<Eigen::Vector2f> out;
-  for (const auto& q : hull) out.emplace_back(q.x, q.y);
   double area2 = 0;  // the orientation insideBy relies on, whatever convexHull's axes convention
   for (std::size_t k = 0; k < out.size(); ++k) {
     const auto& a = out[k];

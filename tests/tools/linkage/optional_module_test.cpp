@@ -1,4 +1,4 @@
-// The stock-PCL methods and the .mat reader are modules loaded on first use
+// The stock-PCL methods, the .mat reader and the overlay drawing are modules loaded on first use
 // (lib/io/optional_module.hpp), so that the tools start without PCL and HDF5. The default methods must not need them, and a module that cannot be
 // loaded is one line and exit 2, with nothing written.
 #include <algorithm>
@@ -75,6 +75,24 @@ TEST_F(WithoutModules, AStockPclMethodIsOneLineAndExit2AndWritesNothing) {
     EXPECT_EQ(std::count(desc.err.begin(), desc.err.end(), '\n'), 1) << desc.err;
     EXPECT_FALSE(std::filesystem::exists(dir_ / "f.csv")) << d;
   }
+}
+
+// --overlay draws through the overlay module (segment/overlay_module.hpp): without it the batch
+// stops before any scene is segmented.
+TEST_F(WithoutModules, AnOverlayIsOneLineAndExit2AndWritesNothing) {
+  const auto seg = runTool("ccvfh-segment", path("scene.pcd") + " -q --output " + path("segments") + " --overlay " +
+                                                path("segments/overlay.png"));
+  EXPECT_EQ(seg.exit_code, 2) << seg.err;
+  EXPECT_NE(seg.err.find("libccvfh_segment_overlay.so"), std::string::npos) << seg.err;
+  EXPECT_EQ(std::count(seg.err.begin(), seg.err.end(), '\n'), 1) << seg.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "segments/segments.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "segments/overlay.png"));
+
+  ::setenv("CCVFH_MODULE_DIR", CCVFH_TOOL_DIR, 1);
+  const auto with = runTool("ccvfh-segment", path("scene.pcd") + " -q --output " + path("segments") + " --overlay " +
+                                                 path("segments/overlay.png"));
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "segments/overlay.png"));
 }
 
 TEST(OptionalModules, AreFoundBesideTheTools) {

@@ -1,0 +1,57 @@
+#include "segment/footprint_polygon.hpp"
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/multi_point.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/ring.hpp>
+
+namespace ccvfh::segment {
+namespace {
+
+namespace bg = boost::geometry;
+using Point = bg::model::d2::point_xy<double>;
+using Ring = bg::model::ring<Point, /*clockwise=*/false, /*closed=*/true>;
+
+Ring toRing(const std::vector<Eigen::Vector2f>& polygon) {
+  Ring r;
+  for (const auto& p : polygon) r.emplace_back(p.x(), p.y());
+  if (!polygon.empty()) r.emplace_back(polygon.front().x(), polygon.front().y());
+  return r;
+}
+
+std::vector<Eigen::Vector2f> fromRing(const Ring& r) {
+  std::vector<Eigen::Vector2f> out;
+  for (std::size_t k = 0; k + 1 < r.size(); ++k)
+    out.emplace_back(static_cast<float>(r[k].x()), static_cast<float>(r[k].y()));
+  return out;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2f> convexHull(const std::vector<Eigen::Vector2f>& points) {
+  bg::model::multi_point<Point> mp;
+  mp.reserve(points.size());
+  for (const auto& p : points) mp.emplace_back(p.x(), p.y());
+  Ring hull;
+  bg::convex_hull(mp, hull);
+  return fromRing(hull);
+}
+
+std::vector<Eigen::Vector2f> simplifyPolygon(const std::vector<Eigen::Vector2f>& polygon, double tolerance) {
+  if (polygon.size() < 3) return polygon;
+  Ring simple;
+  bg::simplify(toRing(polygon), simple, tolerance);
+  std::vector<Eigen::Vector2f> out = fromRing(simple);
+  return out.size() >= 3 ? out : polygon;
+}
+
+std::size_t countCovered(const std::vector<Eigen::Vector2f>& points, const std::vector<Eigen::Vector2f>& polygon) {
+  if (polygon.size() < 3) return 0;
+  Ring ring = toRing(polygon);
+  bg::correct(ring);  // the orientation the ring type declares, whatever the caller's
+  std::size_t n = 0;
+  for (const auto& p : points) n += bg::covered_by(Point(p.x(), p.y()), ring);
+  return n;
+}
+
+}  // namespace ccvfh::segment
