@@ -5,7 +5,7 @@
 #include <map>
 
 #include "io/finite_point.hpp"
-#include "segment/kinect_noise.hpp"
+#include "io/kinect_noise.hpp"
 #include "segment/part_union.hpp"
 
 namespace ccvfh::segment {
@@ -37,7 +37,7 @@ std::vector<std::vector<int>> mergeOccludedParts(const io::Cloud& cloud, const N
           const int a = it->first;
           if (a == b) break;
           const auto& pa = cloud[line[it->second]];
-          const float front = std::min(pa.z, pb.z) - std::max(0.01f, 3.0f * kinectAxialSigma(pa.z));
+          const float front = std::min(pa.z, pb.z) - std::max(0.01f, 3.0f * io::kinectAxialSigma(pa.z));
           bool occluded = true, any_front = false;
           for (int g = it->second + 1; g < pos && occluded; ++g) {
             const auto& pg = cloud[line[g]];
@@ -51,7 +51,7 @@ std::vector<std::vector<int>> mergeOccludedParts(const io::Cloud& cloud, const N
           if (!ni.valid(ia) || !ni.valid(i)) continue;
           const Eigen::Vector3f chord = pb.getVector3fMap() - pa.getVector3fMap();
           const float len = chord.norm();
-          const float slack = max_sin * len + 3.0f * kinectAxialSigma(pa.z);
+          const float slack = max_sin * len + 3.0f * io::kinectAxialSigma(pa.z);
           if (std::abs(ni.at(ia).dot(chord)) < slack && std::abs(ni.at(i).dot(chord)) < slack)
             ++votes[{std::min(a, b), std::max(a, b)}];
         }

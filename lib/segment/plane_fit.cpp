@@ -6,7 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "segment/kinect_noise.hpp"
+#include "io/kinect_noise.hpp"
 
 namespace ccvfh::segment {
 namespace {
@@ -29,7 +29,7 @@ bool inBand(const Eigen::Vector4f& c, const Eigen::Vector3f& p, const PlaneFitOp
 }  // namespace
 
 float planeBand(const PlaneFitOptions& opt, float z) {
-  return std::max(opt.distance, opt.noise_sigmas * kinectAxialSigma(z));
+  return std::max(opt.distance, opt.noise_sigmas * io::kinectAxialSigma(z));
 }
 
 std::optional<Eigen::Vector4f> leastSquaresPlane(const io::Cloud& cloud, const std::vector<int>& indices) {

@@ -14,7 +14,7 @@ namespace ccvfh::segment {
 
 struct PlaneFitOptions {
   float distance = 0.02f;     // minimum inlier band (metres)
-  float noise_sigmas = 3.0f;  // band = max(distance, noise_sigmas * kinectAxialSigma(z))
+  float noise_sigmas = 3.0f;  // band = max(distance, noise_sigmas * io::kinectAxialSigma(z))
   int iterations = 200;
   std::size_t min_inliers = 300;  // on the candidate points given
   std::uint64_t seed = 0;

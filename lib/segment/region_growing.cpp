@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "segment/kinect_noise.hpp"
+#include "io/kinect_noise.hpp"
 #include "segment/part_union.hpp"
 
 namespace ccvfh::segment {
 
 float linkTolerance(const LinkOptions& opt, float z) {
   // 6 sigma of the axial noise: two samples of one surface differ by up to ~2 x 3 sigma.
-  return std::max(opt.cluster_tolerance, 6.0f * kinectAxialSigma(z));
+  return std::max(opt.cluster_tolerance, 6.0f * io::kinectAxialSigma(z));
 }
 
 std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::vector<char>& keep,

@@ -21,7 +21,7 @@ struct SegmentOptions {
   std::array<float, 3> roi_max{3.0f, 3.0f, 3.0f};
 
   // Plane removal. In "organized" the inlier band grows with depth like Kinect noise (see
-  // kinect_noise.hpp): max(plane_distance, plane_noise_sigmas * sigma_z(z)).
+  // io/kinect_noise.hpp): max(plane_distance, plane_noise_sigmas * sigma_z(z)).
   // Unset: the method's own, planeDistance(). ransac-euclidean: the tutorial's 2 cm. organized: 8 mm,
   // the 99th percentile of a Kinect tabletop's own residuals at tabletop range (5 to 9 mm on the mOSD
   // scenes), so that a book or a DVD case 1 to 2 cm high keeps its top instead of going with the table.

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "segment/footprint_polygon.hpp"
-#include "segment/kinect_noise.hpp"
+#include "io/kinect_noise.hpp"
 #include "segment/part_union.hpp"
 #include "segment/plane_fit.hpp"
 
@@ -40,7 +40,7 @@ std::vector<Eigen::Vector2f> supportHull(const io::Cloud& cloud, const std::vect
       const int i = pixel(gu, gv);
       if (!inlier[i]) continue;
       const Eigen::Vector3f p = cloud[i].getVector3fMap();
-      const float tol = s * std::max(tolerance, 6.0f * kinectAxialSigma(p.z()));
+      const float tol = s * std::max(tolerance, 6.0f * io::kinectAxialSigma(p.z()));
       if (gu + 1 < gw && inlier[pixel(gu + 1, gv)] && (cloud[pixel(gu + 1, gv)].getVector3fMap() - p).norm() < tol)
         uf.unite(gv * gw + gu, gv * gw + gu + 1);
       if (gv + 1 < gh && inlier[pixel(gu, gv + 1)] && (cloud[pixel(gu, gv + 1)].getVector3fMap() - p).norm() < tol)

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "synth/colour.hpp"
+#include "io/kinect_noise.hpp"
 #include "io/math_constants.hpp"
 
 namespace ccvfh::synth {
@@ -130,12 +131,6 @@ void drawCaptureConditions(Rng& rng, Lighting& light, SensorModel& sensor) {
   light.exposure = uniform(rng, 0.9, 1.22);
   sensor.registration_du = uniformInt(rng, -1, 2);
   sensor.registration_dv = uniformInt(rng, -1, 1);
-}
-
-double axialNoiseSigma(double z, double theta) {
-  theta = std::min(theta, kPi / 2 - 0.05);
-  const double g = theta / (kPi / 2 - theta);
-  return 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4) + 0.0001 / std::sqrt(z) * g * g;
 }
 
 RenderWindow projectSphere(const CameraPose& cam, const Intrinsics& k, const Vec3& centre, double radius, int pad) {
@@ -281,7 +276,7 @@ RenderedFrame renderFrame(const std::vector<PlacedShape>& shapes, const SupportP
       double z = h.t * d.dot(cam.axes.col(2));
       if (z < sensor.min_range || z > sensor.max_range) continue;
       if (sensor.noise) {
-        const double sigma = axialNoiseSigma(z, theta);
+        const double sigma = io::kinectAxialSigma(z, theta);
         // Mostly smooth: neighbouring pixels share most of their error, as the real sensor's do
         // (in the real Washington files two row neighbours report the same depth 2 times in 3).
         z += sigma * (0.95 * smoothNoise(u - window.u0, v - window.v0) + 0.15 * fastNormal(rng));

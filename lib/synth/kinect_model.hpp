@@ -103,7 +103,5 @@ RenderedFrame renderFrame(const std::vector<PlacedShape>& shapes, const SupportP
                           const Intrinsics& k, const Lighting& light, const SensorModel& sensor, RenderWindow window,
                           std::uint64_t seed, int support_margin = -1);
 
-// Nguyen et al. 2012 axial noise (m) at depth z (m) and incidence angle theta (rad).
-double axialNoiseSigma(double z, double theta);
 
 }  // namespace ccvfh::synth

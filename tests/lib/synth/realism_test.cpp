@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "io/cloud_io.hpp"
+#include "io/kinect_noise.hpp"
 #include "synth/catalogue.hpp"
 #include "synth/kinect_model.hpp"
 #include "synth/object_set.hpp"
@@ -203,9 +204,9 @@ TEST(Realism, HueSeparatesLimeFromOrangeAndTomatoFromApple) {
 }
 
 TEST(KinectModel, AxialNoiseFollowsNguyen2012) {
-  EXPECT_NEAR(axialNoiseSigma(1.0, 0), 0.0012 + 0.0019 * 0.36, 1e-12);
-  EXPECT_LT(axialNoiseSigma(0.7, 0), axialNoiseSigma(1.5, 0));
-  EXPECT_LT(axialNoiseSigma(1.0, 0.2), axialNoiseSigma(1.0, 1.2));
+  EXPECT_NEAR(io::kinectAxialSigma(1.0, 0), 0.0012 + 0.0019 * 0.36, 1e-12);
+  EXPECT_LT(io::kinectAxialSigma(0.7, 0), io::kinectAxialSigma(1.5, 0));
+  EXPECT_LT(io::kinectAxialSigma(1.0, 0.2), io::kinectAxialSigma(1.0, 1.2));
 }
 
 TEST(KinectModel, FlatWallShowsDisparityStepsAndMillimetres) {
