@@ -22,7 +22,8 @@ for option in "$@"; do
   case $option in
     --fuzz) packages+=(clang libclang-rt-dev) ;;
     --slurm) packages+=(slurm-wlm munge) ;;
-    *) echo "install-deps: unknown option $option (--fuzz, --slurm)" >&2; exit 2 ;;
+    --open3d) packages+=(python3-open3d) ;;  # bench/segment/compare.sh's Open3D rows
+    *) echo "install-deps: unknown option $option (--fuzz, --slurm, --open3d)" >&2; exit 2 ;;
   esac
 done
 
