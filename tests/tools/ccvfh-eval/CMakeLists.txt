@@ -2,3 +2,7 @@ ccvfh_add_test(ccvfh_eval_classify_cli_test
   SOURCES classify_cli_test.cpp
   DEPENDS ccvfh_io
   TOOLS ccvfh-eval ccvfh-train)
+ccvfh_add_test(ccvfh_eval_occluded_objects_test
+  SOURCES occluded_objects_test.cpp
+  DEPENDS ccvfh_io
+  TOOLS ccvfh-eval ccvfh-train ccvfh-describe ccvfh-synth)
