@@ -37,6 +37,9 @@ Confusion matrices: \`$results/table1/cvfh/eval/confusion.png\`, \`$results/tabl
 $(for d in cvfh color-cvfh; do printf '| %s | %s |\n' "$d" "$(grep -E '^ +(kernel|C|gamma): ' "$results/table1/$d/model.yml" | head -3 | tr -s ' ' | tr '\n' ' ')"; done)
 
 ## Table II — tabletop scenes, CVFH vs Color-CVFH
+The paper's two descriptors trained on the captures as the paper does, and beside them Color-CVFH
+trained on the captures and two partial views of each (\`ccvfh-describe --partial-views 2\`, chosen
+on validation scenes, docs/scenes.md), "Color-CVFH + views".
 Objects are segmented with \`$(grep -m1 '"method"' "$(find "$results/table2/segments" -name segments.json | sort | head -1)" | sed 's/.*: "\(.*\)".*/\1/')\`;
 only segments that match a ground-truth object (IoU >= 0.5) are classified.
 
@@ -47,7 +50,8 @@ $(json_block "$results/table2/segmentation.json" overall)
 
 $(cat "$results/table2/comparison/comparison.md")
 
-Confusion matrices: \`$results/table2/cvfh/eval/confusion.png\`, \`$results/table2/color-cvfh/eval/confusion.png\`.
+Confusion matrices: \`$results/table2/cvfh/eval/confusion.png\`, \`$results/table2/color-cvfh/eval/confusion.png\`,
+\`$results/table2/color-cvfh-views/eval/confusion.png\`.
 
 ## Grasp run (UR5, Color-CVFH classifier of Table II)
 | scene | objects | planned | plan check | worst grasp-point error vs true visible centroid (m) |

@@ -8,7 +8,7 @@
 # PART runs one part of it, as a cluster job does (scripts/slurm/table2.sh, docs/scale-out.md),
 # SHARDS=N slices each, TASK (default $SLURM_ARRAY_TASK_ID) picks the slice:
 #   segment          TASK = shard: segments and matches a slice of the scenes
-#   describe-train   TASK = descriptor x N + shard: a part of the training features
+#   describe-train   TASK = training x N + shard: a part of the training features (3 trainings)
 #   describe-scenes  TASK = descriptor x N + shard: a part of the scene objects' features
 #   finish           merges the parts (naming any missing shard), then trains, scores, compares
 # Without PART, everything runs here, unsharded.
@@ -20,6 +20,13 @@ source "$root/scripts/lib/pipeline.sh"
 train_dir=$1 scenes=$2 out=$3
 jobs=${JOBS:-$(nproc)} method=${SEGMENT_METHOD:-ransac-euclidean} seed=${SEED:-1}
 descriptors=(cvfh color-cvfh)
+# One model per training; the scene objects are described once per descriptor. color-cvfh-views
+# is the paper's Color-CVFH trained on the captures and two partial views of each
+# (`ccvfh-describe --partial-views 2`), what issue 14's validation scenes chose (docs/scenes.md);
+# it is reported beside the paper's two.
+trainings=(cvfh color-cvfh color-cvfh-views)
+training_descriptor() { if [[ $1 == color-cvfh-views ]]; then echo color-cvfh; else echo "$1"; fi; }
+training_args() { if [[ $1 == color-cvfh-views ]]; then echo --partial-views 2; fi; }
 require_tools ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-dataset
 mkdir -p "$out/segments"
 
@@ -34,7 +41,12 @@ mapfile -t seg_dirs < <(sed -e "s#.*/#$out/segments/#" -e 's#\.pcd$##' "$out/sce
 seg_out="$out/segments"
 (( ${#scene_pcds[@]} > 1 )) || seg_out="$out/segments/$(basename "${scene_pcds[0]}" .pcd)"
 
-describe_train() { mkdir -p "$out/$1"; describe_step "describe training $1" "$out/$1/train.csv" "$1" "$train_dir/rgbd-dataset"; }
+describe_train() {
+  mkdir -p "$out/$1"
+  # shellcheck disable=SC2046  # the arguments are words or none
+  describe_step "describe training $1" "$out/$1/train.csv" "$(training_descriptor "$1")" $(training_args "$1") \
+    "$train_dir/rgbd-dataset"
+}
 describe_scenes() { mkdir -p "$out/$1"; describe_step "describe scene objects $1" "$out/$1/scene-objects.csv" "$1" "${seg_dirs[@]}"; }
 
 # segment [I N]: all scenes in one call, or slice I of N; then each scene of it matched. A
@@ -67,7 +79,7 @@ match_scene() {
 train() {
   local d=$1
   step "train $d" "$out/$d/model.yml" ccvfh-train "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
-    --expect-descriptor "$d" --output "$out/$d/model.yml"
+    --expect-descriptor "$(training_descriptor "$d")" --output "$out/$d/model.yml"
 }
 score_segmentation() {
   local pairs=() name
@@ -79,29 +91,29 @@ score_segmentation() {
 }
 classify() {
   local d=$1
-  step "label scene objects $d" "$out/$d/test.csv" ccvfh-dataset relabel "$out/$d/scene-objects.csv" \
+  step "label scene objects $d" "$out/$d/test.csv" ccvfh-dataset relabel "$out/$(training_descriptor "$d")/scene-objects.csv" \
     --truth "${seg_dirs[@]/%/.truth.csv}" --output "$out/$d/test.csv"
   step "evaluate $d" "$out/$d/eval" ccvfh-eval classify --model "$out/$d/model.yml" "$out/$d/test.csv" --output "$out/$d/eval"
 }
 compare() {
   step "compare" "$out/comparison" ccvfh-eval compare "$out/cvfh/eval/metrics.json" "$out/color-cvfh/eval/metrics.json" \
-    --names CVFH,Color-CVFH --paper table2 --paper-results "$root/data-manifests/paper-results.json" --output "$out/comparison"
+    "$out/color-cvfh-views/eval/metrics.json" --names "CVFH,Color-CVFH,Color-CVFH + views" --paper table2 --paper-results "$root/data-manifests/paper-results.json" --output "$out/comparison"
   log "Table II: $out/comparison/comparison.md"
 }
 everything() {
-  for d in "${descriptors[@]}"; do describe_train "$d"; train "$d"; done
+  for t in "${trainings[@]}"; do describe_train "$t"; train "$t"; done
   [[ -n ${MERGE:-} ]] || segment
   score_segmentation
-  for d in "${descriptors[@]}"; do describe_scenes "$d"; classify "$d"; done
+  for d in "${descriptors[@]}"; do describe_scenes "$d"; done
+  for t in "${trainings[@]}"; do classify "$t"; done
   compare
 }
 
 case ${PART:-all} in
   all) everything ;;
   segment) task_shard 1; segment "$task_index" "$SHARDS" ;;
-  describe-train|describe-scenes)
-    task_shard "${#descriptors[@]}"
-    SHARD=$task_index "${PART/-/_}" "${descriptors[$task_group]}" ;;
+  describe-train) task_shard "${#trainings[@]}"; SHARD=$task_index describe_train "${trainings[$task_group]}" ;;
+  describe-scenes) task_shard "${#descriptors[@]}"; SHARD=$task_index describe_scenes "${descriptors[$task_group]}" ;;
   finish) require_stamps "segment scenes" "$out/segments"; MERGE=1 everything ;;
   *) die "PART=$PART: expected segment, describe-train, describe-scenes or finish" ;;
 esac

@@ -119,8 +119,9 @@ TEST(PipelineScripts, Table2PartsWithMoreShardsThanScenesWriteWhatTheWholeRunWri
       EXPECT_EQ(test::readText(dir / "log").find("run  match"), std::string::npos) << test::readText(dir / "log");
     }
   }
-  for (const char* part : {"describe-train", "describe-scenes"})
-    for (int t = 0; t < 2 * shards; ++t)
+  // Three trainings (cvfh, color-cvfh, color-cvfh-views), two descriptors of the scene objects.
+  for (const auto& [part, groups] : {std::pair<const char*, int>{"describe-train", 3}, {"describe-scenes", 2}})
+    for (int t = 0; t < groups * shards; ++t)
       ASSERT_EQ(run("parts", std::string("PART=") + part + " SHARDS=7 TASK=" + std::to_string(t)), 0)
           << test::readText(dir / "log");
   ASSERT_EQ(run("parts", "PART=finish SHARDS=7"), 0) << test::readText(dir / "log");
