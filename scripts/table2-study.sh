@@ -21,15 +21,16 @@ mapfile -t seg_dirs < <(sed -e "s#.*/#$out/scenes/segments/#" -e 's#\.pcd$##' "$
 names=() metrics=()
 
 # row NAME DESCRIPTOR [DESCRIBE_ARG...]: trained on the captures, scored on the scene objects.
-# train_args: options for the captures only.
-train_args=()
+# train_args: ccvfh-describe options for the captures only; fit_args: ccvfh-train options.
+train_args=() fit_args=()
 row() {
   local name=$1 d=$2 dir=$out/$1
   shift 2
   mkdir -p "$dir"
   step "$name: describe captures" "$dir/train.csv" ccvfh-describe -q "$train_dir/rgbd-dataset" --descriptor "$d" "$@" \
     "${train_args[@]}" --jobs "$jobs" --output "$dir/train.csv"
-  step "$name: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} --output "$dir/model.yml"
+  step "$name: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
+    "${fit_args[@]}" --output "$dir/model.yml"
   objects "$name" "$d" "$@"
   step "$name: label" "$dir/test.csv" ccvfh-dataset -q relabel "$dir/scene-objects.csv" \
     --truth "${seg_dirs[@]/%/.truth.csv}" --output "$dir/test.csv"
@@ -59,7 +60,11 @@ row colour-only-vnorm color-hist --color-value-norm median
 for k in 2 4; do
   train_args=(--partial-views "$k"); row "color-cvfh-views$k" color-cvfh; row "cvfh-views$k" cvfh
 done
-train_args=()
+# The weight of the colour part (columns 0-191) against CVFH's in the kernel's distance, with the
+# partial views of the best row above.
+train_args=(--partial-views 2)
+for w in 0.3 0.5 0.7 1.5; do fit_args=(--column-weights "0:191=$w"); row "color-cvfh-views2-colour$w" color-cvfh; done
+train_args=() fit_args=()
 
 # The domain gap itself: the same descriptor trained on scene objects (even-numbered scenes) and
 # scored on the others. What this row gains over color-cvfh is what the captures lack.
@@ -73,7 +78,8 @@ step "scene-trained: label even scenes" "$dir/train.csv" ccvfh-dataset -q relabe
   --truth "${even[@]}" --output "$dir/train.csv"
 step "scene-trained: label odd scenes" "$dir/test.csv" ccvfh-dataset -q relabel "$out/color-cvfh/scene-objects.csv" \
   --truth "${odd[@]}" --output "$dir/test.csv"
-step "scene-trained: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} --output "$dir/model.yml"
+step "scene-trained: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
+  --output "$dir/model.yml"
 step "scene-trained: evaluate" "$dir/eval" ccvfh-eval -q classify --model "$dir/model.yml" "$dir/test.csv" --output "$dir/eval"
 # The captures' model on the same odd scenes, for a like-for-like pair.
 step "captures on odd scenes" "$out/color-cvfh/eval-odd" ccvfh-eval -q classify --model "$out/color-cvfh/model.yml" \

@@ -31,10 +31,14 @@ const char* kRerun = "re-run ccvfh-train cells for that shard with the same feat
 }  // namespace
 
 nlohmann::json gridSettings(const io::FeatureTable& t, const TrainOptions& o) {
-  return {{"features", tableFingerprint(t)}, {"rows", t.rows()},       {"kernel", kernelName(o.kernel)},
-          {"folds", o.folds},                {"seed", std::to_string(o.seed)}, {"c_grid", o.c_grid},
-          {"gamma_grid", o.kernel == Kernel::Rbf ? o.gamma_grid : std::vector<double>{}},
-          {"class_weights", o.class_weights == ClassWeights::Auto ? "auto" : "none"}};
+  nlohmann::json s = {{"features", tableFingerprint(t)}, {"rows", t.rows()},       {"kernel", kernelName(o.kernel)},
+                      {"folds", o.folds},                {"seed", std::to_string(o.seed)}, {"c_grid", o.c_grid},
+                      {"gamma_grid", o.kernel == Kernel::Rbf ? o.gamma_grid : std::vector<double>{}},
+                      {"class_weights", o.class_weights == ClassWeights::Auto ? "auto" : "none"}};
+  // Only when given, so that the parts of a run without weights read as before.
+  for (const ColumnWeight& c : o.column_weights)
+    s["column_weights"].push_back({{"first", c.first}, {"last", c.last}, {"weight", c.weight}});
+  return s;
 }
 
 nlohmann::json scoreCellPart(const io::FeatureTable& t, const TrainOptions& o, const std::string& file,

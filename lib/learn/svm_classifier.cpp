@@ -140,6 +140,13 @@ struct GridSearch {
   std::vector<Fold> folds;
 };
 
+// The weights ride on the scaling, so the model applies them to every row it classifies.
+FeatureScaling weighted(FeatureScaling s, const TrainOptions& o) {
+  for (const ColumnWeight& c : o.column_weights)
+    for (std::size_t col = c.first; col <= c.last; ++col) s.scale[col] *= c.weight;
+  return s;
+}
+
 GridSearch prepareGridSearch(const io::FeatureTable& t, const TrainOptions& o, const std::string& file) {
   GridSearch gs;
   SvmClassifier& m = gs.model;
@@ -155,6 +162,10 @@ GridSearch prepareGridSearch(const io::FeatureTable& t, const TrainOptions& o, c
     throw io::InputError(file, "descriptor parameters " + t.parameters.dump() + " differ from the expected " +
                                    o.expect_parameters->dump(), "describe the objects with the expected settings");
   if (t.rows() == 0) throw io::InputError(file, "has no rows", "nothing to train on");
+  for (const ColumnWeight& c : o.column_weights)
+    if (c.last >= t.dimension)
+      throw io::InputError(file, "has " + std::to_string(t.dimension) + " feature columns; --column-weights reaches column " +
+                                     std::to_string(c.last), "number the columns from 0 to " + std::to_string(t.dimension - 1));
 
   m.descriptor = t.descriptor;
   m.dimension = t.dimension;
@@ -196,7 +207,7 @@ GridSearch prepareGridSearch(const io::FeatureTable& t, const TrainOptions& o, c
     std::vector<bool> in_train(t.rows());
     for (std::size_t i = 0; i < t.rows(); ++i) in_train[i] = fold_of[i] != f;
     const io::FeatureTable tr = selectRows(t, in_train, true), te = selectRows(t, in_train, false);
-    const FeatureScaling s = FeatureScaling::learn(tr.values.data(), tr.rows(), t.dimension);
+    const FeatureScaling s = weighted(FeatureScaling::learn(tr.values.data(), tr.rows(), t.dimension), o);
     std::vector<float> a, b;
     s.apply(tr.values.data(), tr.rows(), a);
     s.apply(te.values.data(), te.rows(), b);
@@ -283,7 +294,7 @@ SvmClassifier trainClassifier(const io::FeatureTable& t, const TrainOptions& o, 
   m.gamma = best.gamma;
   m.class_weights_mode = o.class_weights == ClassWeights::Auto ? "auto" : "none";
   if (o.class_weights == ClassWeights::Auto) m.class_weights = balancedWeights(y, k);
-  m.scaling = FeatureScaling::learn(t.values.data(), t.rows(), t.dimension);
+  m.scaling = weighted(FeatureScaling::learn(t.values.data(), t.rows(), t.dimension), o);
   std::vector<float> all;
   m.scaling.apply(t.values.data(), t.rows(), all);
   m.svm = fitSvm(toMat(all, t.rows(), t.dimension), cv::Mat(y, true), o.kernel, m.c, m.gamma, m.class_weights);

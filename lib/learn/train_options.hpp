@@ -16,6 +16,16 @@ enum class ClassWeights { Auto, None };
 std::string kernelName(Kernel k);       // "rbf" | "linear"
 Kernel parseKernel(const std::string& s);  // throws io::InputError naming --kernel
 
+// Standardised columns FIRST..LAST (0-based, inclusive) multiplied by `weight` before the SVM sees
+// them, so that one part of a concatenated descriptor counts more or less in the RBF kernel's
+// distance (Color-CVFH: 0..191 the colour histogram, 192..499 CVFH). Per-column standardisation
+// otherwise gives every bin the same say, whatever part it belongs to.
+struct ColumnWeight {
+  std::size_t first = 0, last = 0;
+  double weight = 1.0;
+};
+ColumnWeight parseColumnWeight(const std::string& s);  // "FIRST:LAST=W" or "COLUMN=W"; InputError
+
 struct TrainOptions {
   Kernel kernel = Kernel::Rbf;
   // Stratified k-fold cross-validation. 3 folds x 9 grid points keeps the Table I training set
@@ -31,6 +41,7 @@ struct TrainOptions {
   // Ignored by the linear kernel.
   std::vector<double> gamma_grid = {0.5, 1.0, 2.0};
   ClassWeights class_weights = ClassWeights::Auto;  // n / (classes x n_c) per class
+  std::vector<ColumnWeight> column_weights;            // none: every standardised column as it is
   int jobs = 1;                        // threads for the grid search; results do not depend on it
   // Refuse training data that differs from what the caller means to train on.
   std::optional<std::string> expect_descriptor;

@@ -46,6 +46,7 @@ void logCrossValidation(const learn::SvmClassifier& m) {
 struct TrainFlags {
   learn::TrainOptions opt;
   std::string features, kernel = "rbf", weights = "auto", expect_parameters;
+  std::vector<std::string> column_weights;
 };
 
 void addTrainOptions(CLI::App& app, TrainFlags& f) {
@@ -58,6 +59,9 @@ void addTrainOptions(CLI::App& app, TrainFlags& f) {
   app.add_option("--gamma-grid", opt.gamma_grid, "RBF gamma values tried, in units of 1/dimension")
       ->delimiter(',')->capture_default_str();
   app.add_option("--class-weights", f.weights, "auto (n / (classes x n_c)) or none")->capture_default_str();
+  app.add_option("--column-weights", f.column_weights,
+                 "FIRST:LAST=W (0-based, inclusive): multiply those standardised columns by W, e.g. 0:191=0.5 halves "
+                 "Color-CVFH's colour part in the kernel's distance");
   app.add_option("--jobs", opt.jobs, "Threads for the grid search (results do not depend on it)")
       ->capture_default_str();
   app.add_option("--expect-descriptor", opt.expect_descriptor, "Refuse features of another descriptor");
@@ -71,6 +75,7 @@ learn::TrainOptions resolved(const TrainFlags& f) {
   if (f.weights != "auto" && f.weights != "none") throw io::InputError("--class-weights must be auto or none");
   opt.class_weights = f.weights == "auto" ? learn::ClassWeights::Auto : learn::ClassWeights::None;
   if (!f.expect_parameters.empty()) opt.expect_parameters = parseExpectedParameters(f.expect_parameters);
+  for (const std::string& w : f.column_weights) opt.column_weights.push_back(learn::parseColumnWeight(w));
   opt.check();
   return opt;
 }

@@ -1,8 +1,11 @@
 #include "learn/svm_classifier.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "io/content_hash.hpp"
+#include "learn/grid_cells.hpp"
 
 #include "blobs.hpp"
 #include "io/input_error.hpp"
@@ -225,4 +228,66 @@ TEST(SvmClassifier, DamagedCountsAndSizesAreInputErrorsNotAllocations) {
 }
 
 }  // namespace
+}  // namespace ccvfh::learn
+
+namespace ccvfh::learn {
+namespace column_weights_test {  // named: the unity build puts this file beside grid_cells_test
+
+TEST(ColumnWeights, ParseRangesAndSingleColumns) {
+  const ColumnWeight r = parseColumnWeight("0:191=0.5");
+  EXPECT_EQ(r.first, 0u);
+  EXPECT_EQ(r.last, 191u);
+  EXPECT_DOUBLE_EQ(r.weight, 0.5);
+  const ColumnWeight one = parseColumnWeight("7=2");
+  EXPECT_EQ(one.first, 7u);
+  EXPECT_EQ(one.last, 7u);
+  for (const char* bad : {"", "0:191", "=1", "a:b=1", "0:1=x", "-1:3=1", "0:3=1x", "0:3:5=1", "+2=1"})
+    EXPECT_THROW(parseColumnWeight(bad), io::InputError) << bad;
+  TrainOptions o;
+  o.column_weights = {{5, 3, 1.0}};
+  EXPECT_THROW(o.check(), io::InputError);  // a range backwards
+  o.column_weights = {{0, 3, 0.0}};
+  EXPECT_THROW(o.check(), io::InputError);
+  o.column_weights = {{0, 3, std::nan("")}};
+  EXPECT_THROW(o.check(), io::InputError);
+}
+
+TEST(ColumnWeights, ScaleTheStandardisedColumnsOfTheModel) {
+  const auto train = testing::blobs(3, 30, 6, 6.0, 1);
+  TrainOptions o;
+  o.c_grid = {1, 10};
+  o.gamma_grid = {0.5, 1};
+  o.seed = 5;
+  const SvmClassifier plain = trainClassifier(train, o, "train.csv");
+  o.column_weights = {{1, 2, 0.25}, {4, 4, 3.0}};
+  const SvmClassifier weighted = trainClassifier(train, o, "train.csv");
+  for (std::size_t c = 0; c < 6; ++c) {
+    const double w = c == 1 || c == 2 ? 0.25 : c == 4 ? 3.0 : 1.0;
+    EXPECT_DOUBLE_EQ(weighted.scaling.scale[c], w * plain.scaling.scale[c]) << c;
+    EXPECT_DOUBLE_EQ(weighted.scaling.mean[c], plain.scaling.mean[c]) << c;
+  }
+  // Weights of 1 are no weights: the same model.
+  o.column_weights = {{0, 5, 1.0}};
+  const SvmClassifier ones = trainClassifier(train, o, "train.csv");
+  EXPECT_EQ(ones.scaling.scale, plain.scaling.scale);
+  EXPECT_EQ(ones.c, plain.c);
+  EXPECT_EQ(ones.gamma, plain.gamma);
+  // Cell parts scored with other weights are not this fit's: the settings say so, and say nothing
+  // when no weight is given (parts made before the option read as they did).
+  TrainOptions none = o;
+  none.column_weights.clear();
+  EXPECT_FALSE(gridSettings(train, none).contains("column_weights"));
+  o.column_weights = {{1, 2, 0.25}};
+  EXPECT_NE(gridSettings(train, o), gridSettings(train, none));
+  // A column beyond the table names the file.
+  o.column_weights = {{0, 6, 2.0}};
+  try {
+    trainClassifier(train, o, "train.csv");
+    ADD_FAILURE() << "no error";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("train.csv"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace column_weights_test
 }  // namespace ccvfh::learn

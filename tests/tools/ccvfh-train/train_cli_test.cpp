@@ -42,6 +42,10 @@ TEST(CcvfhTrain, RefusesWithExit2AndOneLine) {
       {" --kernel poly", "--kernel"},
       {" --folds 1", "--folds"},
       {" --c-grid 0", "--c-grid"},
+      {" --column-weights 0:1", "FIRST:LAST=W"},
+      {" --column-weights 3:1=2", "--column-weights"},
+      {" --column-weights 0:1=0", "> 0"},
+      {" --column-weights 2:4=2", "reaches column 4"},  // 4 columns: 0..3
   };
   for (const auto& c : cases) {
     const auto r = runTool("ccvfh-train", q(dir / "f.csv") + " --output " + q(dir / "m.yml") + c.args);
