@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/finite_point.hpp"
 #include "io/kinect_noise.hpp"
 #include "segment/part_union.hpp"
 
@@ -45,6 +46,23 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
         const int a = std::max(0, v - opt.offset) * w + u, b = std::min(h - 1, v + 1 + opt.offset) * w + u;
         if (!concave(a, b)) uf.unite(i, i + w);
         else if (creases) creases->emplace_back(i, i + w);
+      }
+      // Across a run of pixels without depth to the next point of the row (column), when that
+      // point is near enough in 3D; no crease test, the normals beside a hole are not reliable.
+      // `room`: pixels left in the row (column) after i; k: how far j lies from i.
+      auto bridge = [&](int step, int room) {
+        if (room < 1 || io::finitePoint(cloud[i + step])) return;
+        int j = i + step, k = 1;
+        while (!io::finitePoint(cloud[j])) {
+          if (k == room || k > opt.max_hole) return;  // the row ends, or the hole is too wide
+          j += step;
+          ++k;
+        }
+        if (keep[j] && (cloud[j].getVector3fMap() - p).norm() < tol) uf.unite(i, j);
+      };
+      if (opt.max_hole > 0) {
+        bridge(1, w - 1 - u);
+        bridge(w, h - 1 - v);
       }
     }
   }

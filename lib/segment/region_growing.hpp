@@ -15,6 +15,11 @@ struct LinkOptions {
   float cluster_tolerance = 0.02f;  // at 1 m; grows with Kinect noise farther away
   float concave_cos = 0.94f;        // cos of the crease angle above which a concave link is cut
   int offset = 4;                   // normals compared this many pixels either side of a link
+  // A link also crosses up to this many pixels without depth when the points either side are
+  // within the link tolerance: shiny and dark surfaces (a soda can, a black stripe) return no
+  // depth in places, and 4-neighbour links alone then cut one object in two along the hole.
+  // Washington Scenes frames 1-62: 3 more soda cans found; mOSD learn: one more object.
+  int max_hole = 10;
   // Only creases where one side faces up (within 15 degrees of the support normal) are cut: an
   // object rests on another's upward face, while a concave dent in one object (a bottle's grip)
   // runs between side faces. Zero: no support plane known, no crease is cut.
@@ -25,7 +30,7 @@ struct LinkOptions {
 float linkTolerance(const LinkOptions& opt, float z);
 
 // Connected components of the `keep` pixels over 4-neighbour links that are neither a depth jump
-// nor a concave crease. Components in first-pixel order; indices ascending within each.
+// nor a concave crease (and over holes, see LinkOptions::max_hole). Components in first-pixel order; indices ascending within each.
 // `creases` (optional) receives the pixel pairs whose link was cut only because of a crease.
 std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::vector<char>& keep,
                                              const NormalImage& normals, const LinkOptions& opt,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -50,6 +51,34 @@ TEST(Segmentation, OrganisedPathFindsEachObjectOfASyntheticTable) {
   EXPECT_TRUE((o.centroid.array() <= o.bbox_max.array()).all());
   EXPECT_GE(o.principal_variances[0], o.principal_variances[1]);
   EXPECT_NEAR(o.principal_axes.row(0).norm(), 1.0f, 1e-4);
+}
+
+// A shiny or dark surface returns no depth in places (the soda cans of Washington Scenes): a
+// 3-pixel stripe without depth down the middle of every object must not cut them in two.
+TEST(Segmentation, AStripeWithoutDepthDoesNotCutAnObject) {
+  auto scene = test::defaultScene();
+  const int w = static_cast<int>(scene.cloud->width);
+  std::map<std::uint32_t, std::pair<int, int>> columns;  // per truth object: its first and last column
+  for (std::size_t i = 0; i < scene.truth.size(); ++i) {
+    if (scene.truth[i] < 20) continue;
+    auto& c = columns.try_emplace(scene.truth[i] / 10, w, -1).first->second;
+    c.first = std::min(c.first, static_cast<int>(i) % w);
+    c.second = std::max(c.second, static_cast<int>(i) % w);
+  }
+  ASSERT_EQ(columns.size(), 3u);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t i = 0; i < scene.truth.size(); ++i) {
+    if (scene.truth[i] < 20) continue;
+    const auto& c = columns[scene.truth[i] / 10];
+    const int u = static_cast<int>(i) % w, mid = (c.first + c.second) / 2;
+    if (u >= mid - 1 && u < mid + 2) {
+      (*scene.cloud)[i].x = (*scene.cloud)[i].y = (*scene.cloud)[i].z = nan;
+      scene.truth[i] = 0;  // as mOSD labels a point without depth
+    }
+  }
+  const Segmentation seg = segmentScene(*scene.cloud, SegmentOptions{});
+  ASSERT_EQ(seg.objects.size(), 3u);
+  for (const auto& [obj, iou] : bestIou(scene, seg)) EXPECT_GT(iou, 0.8) << "object " << obj;
 }
 
 TEST(Segmentation, PaperMethodFindsTheSameObjects) {
