@@ -1,5 +1,8 @@
 #include "segment/footprint_polygon.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/multi_point.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
@@ -29,12 +32,25 @@ std::vector<Eigen::Vector2f> fromRing(const Ring& r) {
 }  // namespace
 
 std::vector<Eigen::Vector2f> convexHull(const std::vector<Eigen::Vector2f>& points) {
+  if (points.empty()) return {};  // Boost.Geometry throws empty_input_exception on none
   bg::model::multi_point<Point> mp;
   mp.reserve(points.size());
   for (const auto& p : points) mp.emplace_back(p.x(), p.y());
   Ring hull;
   bg::convex_hull(mp, hull);
-  return fromRing(hull);
+  std::vector<Eigen::Vector2f> out = fromRing(hull);
+  // Collinear points span no area: Boost returns the segment there and back, which every caller
+  // would take for a polygon; its two ends say what there is.
+  if (out.size() >= 3 && !(std::abs(bg::area(hull)) > 0)) {
+    const auto farthest = [&](const Eigen::Vector2f& from) {
+      return *std::max_element(out.begin(), out.end(), [&](const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
+        return (a - from).squaredNorm() < (b - from).squaredNorm();
+      });
+    };
+    const Eigen::Vector2f a = farthest(out.front());
+    return {a, farthest(a)};
+  }
+  return out;
 }
 
 std::vector<Eigen::Vector2f> simplifyPolygon(const std::vector<Eigen::Vector2f>& polygon, double tolerance) {

@@ -10,7 +10,8 @@
 
 namespace ccvfh::segment {
 
-// The convex hull, counter-clockwise in (x, y), without the closing repeat of the first vertex.
+// The convex hull, counter-clockwise in (x, y), without the closing repeat of the first vertex;
+// empty for no points, the two ends for collinear ones.
 std::vector<Eigen::Vector2f> convexHull(const std::vector<Eigen::Vector2f>& points);
 
 // Douglas-Peucker simplification of a closed polygon: every dropped vertex lies within

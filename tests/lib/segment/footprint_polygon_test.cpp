@@ -30,6 +30,10 @@ TEST(FootprintPolygon, HullKeepsTheCornersCounterClockwiseWithoutRepeatingTheFir
   ASSERT_EQ(hull.size(), 4u);  // the interior points and the one on an edge are not vertices
   for (const V& c : {V(0, 0), V(1, 0), V(1, 1), V(0, 1)}) EXPECT_TRUE(hasVertex(hull, c));
   EXPECT_NEAR(signedArea(hull), 1.0, 1e-6);  // positive: counter-clockwise
+  EXPECT_TRUE(convexHull({}).empty());
+  const auto line = convexHull({{1, 1}, {0, 0}, {2, 2}});  // collinear: no polygon, its two ends
+  ASSERT_EQ(line.size(), 2u);
+  EXPECT_TRUE(hasVertex(line, V(0, 0)) && hasVertex(line, V(2, 2)));
 }
 
 TEST(FootprintPolygon, SimplifyDropsOnlyVerticesWithinTheTolerance) {
