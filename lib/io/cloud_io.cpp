@@ -191,6 +191,19 @@ double readNumber(const unsigned char* p, const PcdField& f) {
   }
 }
 
+// Field `field` of every point as a label: 0 where it is not a whole number in [0, 2^32).
+void readLabels(const PointData& data, int field, const PcdField& f, std::vector<std::uint32_t>& labels) {
+  const bool u32 = f.type == 'U' && f.size == 4;  // mOSD's labels: every value is a label
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (u32) {
+      std::memcpy(&labels[i], data.at(field, i), 4);
+      continue;
+    }
+    const double l = readNumber(data.at(field, i), f);
+    labels[i] = (std::isfinite(l) && l >= 0 && l < 4294967296.0) ? static_cast<std::uint32_t>(l) : 0;
+  }
+}
+
 std::uint32_t readBits32(const unsigned char* p, const PcdField& f) {
   std::uint32_t v = 0;
   std::memcpy(&v, p, f.size < 4 ? f.size : 4);
@@ -278,18 +291,7 @@ LoadedCloud parseCloud(const std::string& bytes, const std::string& name) {
       q.b = static_cast<std::uint8_t>(rgb & 0xff);
     }
   }
-  if (out.has_labels) {
-    const PcdField& f = h.fields[ilabel];
-    const bool u32 = f.type == 'U' && f.size == 4;  // mOSD's labels: every value is a label
-    for (std::size_t i = 0; i < h.points; ++i) {
-      if (u32) {
-        std::memcpy(&out.labels[i], data.at(ilabel, i), 4);
-        continue;
-      }
-      const double l = readNumber(data.at(ilabel, i), f);
-      out.labels[i] = (std::isfinite(l) && l >= 0 && l < 4294967296.0) ? static_cast<std::uint32_t>(l) : 0;
-    }
-  }
+  if (out.has_labels) readLabels(data, ilabel, h.fields[ilabel], out.labels);
   if (out.has_pixels) {
     for (std::size_t i = 0; i < h.points; ++i) {
       const double px = readNumber(data.at(ipx, i), h.fields[ipx]);
@@ -312,10 +314,7 @@ LabelImage loadLabels(const fs::path& path) {
     li.width = h.width;
     li.height = h.height;
     li.labels.resize(h.points);
-    for (std::size_t i = 0; i < h.points; ++i) {
-      const double l = readNumber(data.at(il, i), h.fields[il]);
-      li.labels[i] = (std::isfinite(l) && l >= 0 && l < 4294967296.0) ? static_cast<std::uint32_t>(l) : 0;
-    }
+    readLabels(data, il, h.fields[il], li.labels);
     return li;
   }
   LoadedCloud lc = parseCloud(bytes, path.string());
