@@ -45,9 +45,27 @@ $(DATA)/synth-table2/objects/.complete:
 $(DATA)/synth-table2/scenes/.complete:
 	$(MAKE) -f Makefile.datasets $@ DATA=$(DATA) BIN=$(BIN) $(SYNTH_ARGS)
 
+ifeq ($(SLURM),1)
 $(RESULTS)/table1/.complete: $(T1_DEPS)
 	$(RUN_TABLE)table1.sh $(T1_DATA) $(RESULTS)/table1 $(T1_MANIFEST)
 	touch $@
+else
+# Table I on one machine: both descriptors described in one pass (the longest step of the whole
+# reproduction, so on every core), then the two split-train-evaluate chains side by side.
+T1 := scripts/table1.sh $(T1_DATA) $(RESULTS)/table1 $(T1_MANIFEST)
+$(RESULTS)/table1/.select: $(T1_DEPS)
+	PART=select JOBS=1 $(T1)
+	touch $@
+$(RESULTS)/table1/.features: $(RESULTS)/table1/.select
+	PART=features JOBS=$(shell nproc) $(T1)
+	touch $@
+$(RESULTS)/table1/.chain-%: $(RESULTS)/table1/.features
+	PART=chain TASK=$* JOBS=1 $(T1)
+	touch $@
+$(RESULTS)/table1/.complete: $(RESULTS)/table1/.chain-0 $(RESULTS)/table1/.chain-1
+	PART=compare JOBS=1 $(T1)
+	touch $@
+endif
 $(RESULTS)/table2/.complete: $(DATA)/synth-table2/objects/.complete $(DATA)/synth-table2/scenes/.complete
 	$(RUN_TABLE)table2.sh $(DATA)/synth-table2/objects $(DATA)/synth-table2/scenes $(RESULTS)/table2
 	touch $@

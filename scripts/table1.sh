@@ -7,7 +7,9 @@
 # PART runs one part of it, as a cluster job does (scripts/slurm/table1.sh, docs/scale-out.md):
 #   select | describe | merge | cells | fit | compare; describe and cells are sharded: SHARDS=N
 #   slices per descriptor, TASK = descriptor x N + shard (default $SLURM_ARRAY_TASK_ID); merge and
-#   fit take TASK = the descriptor's index. Without PART, everything runs here, unsharded.
+#   fit take TASK = the descriptor's index. Unsharded, on one machine (scripts/reproduce.mk):
+#   PART=features describes both in one pass, then PART=chain TASK=I splits, trains and evaluates
+#   descriptor I, the two side by side under `make -j`. Without PART, everything runs here, unsharded.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 PIPELINE_NAME=table1
@@ -37,6 +39,16 @@ split() {
   step "split $d" "$out/$d/test.csv" ccvfh-train split "$out/$d/features.csv" \
     --train-per-class "$(ccvfh-dataset get "$manifest" split.train_per_category)" \
     --seed "$(seed)" --output-train "$out/$d/train.csv" --output-test "$out/$d/test.csv"
+}
+# Both descriptors in one pass: Color-CVFH is the colour histogram followed by CVFH, so
+# --also-output cuts the CVFH table from it (the same file, byte for byte, as describing cvfh
+# alone) and the normals and smooth regions, nearly all of the work, are computed once.
+describe_both() {
+  mkdir -p "$out/cvfh" "$out/color-cvfh"
+  # The step's record sits beside the CVFH table; without the Color-CVFH table it must run again.
+  [[ -f $out/color-cvfh/features.csv ]] || rm -f "$out/cvfh/features.csv.step"
+  step "describe color-cvfh and cvfh" "$out/cvfh/features.csv" ccvfh-describe "$out/selected/rgbd-dataset" \
+    --descriptor color-cvfh --also-output "cvfh=$out/cvfh/features.csv" --jobs "$jobs" --output "$out/color-cvfh/features.csv"
 }
 # merge D: the $SHARDS parts of D joined (the merge names any missing shard), then split.
 merge() { MERGE=1 describe "$1"; split "$1"; }
@@ -75,9 +87,15 @@ compare() {
 case ${PART:-all} in
   all)
     select_clouds
-    for d in "${descriptors[@]}"; do describe "$d"; split "$d"; train "$d"; evaluate "$d"; done
+    describe_both
+    for d in "${descriptors[@]}"; do split "$d"; train "$d"; evaluate "$d"; done
     compare ;;
   select) select_clouds ;;
+  features) describe_both ;;
+  chain)
+    SHARDS=1 task_group "${#descriptors[@]}"
+    d=${descriptors[$task_group]}
+    split "$d"; train "$d"; evaluate "$d" ;;
   describe)
     task_shard "${#descriptors[@]}"
     SHARD=$task_index describe "${descriptors[$task_group]}" ;;
@@ -88,5 +106,5 @@ case ${PART:-all} in
     task_group "${#descriptors[@]}"
     "$PART" "${descriptors[$task_group]}" "$SHARDS" ;;
   compare) compare ;;
-  *) die "PART=$PART: expected select, describe, merge, cells, fit or compare" ;;
+  *) die "PART=$PART: expected select, features, chain, describe, merge, cells, fit or compare" ;;
 esac

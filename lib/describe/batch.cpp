@@ -109,31 +109,61 @@ void BatchOptions::check() const {
 
 BatchResult describeAll(const std::vector<DescribeItem>& items, const DescribeOptions& opt, const BatchOptions& batch,
                         const io::ProgressCallback& progress) {
+  return std::move(describeAllWithParts(items, opt, {}, batch, progress).front());
+}
+
+std::vector<BatchResult> describeAllWithParts(const std::vector<DescribeItem>& items, const DescribeOptions& opt,
+                                              const std::vector<std::string>& parts, const BatchOptions& batch,
+                                              const io::ProgressCallback& progress) {
   opt.check();
   batch.check();
-  const std::size_t n = items.size();
+  // Kind 0 is the whole descriptor, kind k > 0 the part parts[k - 1].
+  std::vector<DescribeOptions> kinds{opt};
+  std::vector<std::size_t> offsets{0};
+  for (const auto& p : parts) {
+    const auto at = descriptorPartOffset(opt.descriptor, p);
+    if (!at)
+      throw io::InputError("--also-output " + p + ": not a part of " + opt.descriptor +
+                           " (color-cvfh holds color-hist and cvfh)");
+    kinds.push_back(opt);
+    kinds.back().descriptor = p;
+    offsets.push_back(*at);
+  }
+  const std::size_t n = items.size(), k_count = kinds.size();
   // Per item, in item order: the result never depends on which thread finished first.
-  std::vector<std::vector<float>> values(n);
-  std::vector<std::string> skip_reason(n);
+  std::vector<std::vector<std::vector<float>>> values(k_count, std::vector<std::vector<float>>(n));
+  std::vector<std::vector<std::string>> skip_reason(k_count, std::vector<std::string>(n));
   std::vector<std::exception_ptr> errors(n);
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::mutex progress_mutex;
   std::size_t done = 0;
+  auto describeKind = [&](std::size_t k, std::size_t i, const io::LoadedCloud& cloud) {
+    try {
+      if (k > 0 && skip_reason[0][i].empty()) {
+        const auto& whole = values[0][i];
+        const auto begin = whole.begin() + static_cast<std::ptrdiff_t>(offsets[k]);
+        values[k][i].assign(begin, begin + static_cast<std::ptrdiff_t>(descriptorDimension(kinds[k].descriptor)));
+      } else {
+        values[k][i] = describeCloud(cloud, kinds[k]);
+      }
+    } catch (const UnusableCloud& e) {
+      skip_reason[k][i] = e.what();
+      if (batch.strict) {
+        errors[i] = std::make_exception_ptr(
+            io::InputError(items[i].file, e.what(), "remove it from the input, or drop --strict to skip it"));
+        stop = true;
+      }
+    }
+  };
   auto worker = [&] {
     for (;;) {
       const std::size_t i = next.fetch_add(1);
       if (i >= n || stop.load()) return;
       try {
-        const io::LoadedCloud cloud = io::loadCloud(items[i].file, batch.load);
-        values[i] = describeCloud(items[i].view > 0 ? partialView(cloud, items[i].id) : cloud, opt);
-      } catch (const UnusableCloud& e) {
-        skip_reason[i] = e.what();
-        if (batch.strict) {
-          errors[i] = std::make_exception_ptr(
-              io::InputError(items[i].file, e.what(), "remove it from the input, or drop --strict to skip it"));
-          stop = true;
-        }
+        const io::LoadedCloud loaded = io::loadCloud(items[i].file, batch.load);
+        const io::LoadedCloud cloud = items[i].view > 0 ? partialView(loaded, partialViewKey(items[i])) : loaded;
+        for (std::size_t k = 0; k < k_count && !errors[i]; ++k) describeKind(k, i, cloud);
       } catch (...) {
         errors[i] = std::current_exception();
         stop = true;
@@ -153,18 +183,21 @@ BatchResult describeAll(const std::vector<DescribeItem>& items, const DescribeOp
   for (std::size_t i = 0; i < n; ++i)
     if (errors[i]) std::rethrow_exception(errors[i]);
 
-  BatchResult result;
-  result.table.descriptor = opt.descriptor;
-  result.table.dimension = descriptorDimension(opt.descriptor);
-  result.table.parameters = descriptorParameters(opt);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!skip_reason[i].empty()) {
-      result.skipped.push_back({items[i].id, skip_reason[i]});
-      continue;
+  std::vector<BatchResult> results(k_count);
+  for (std::size_t k = 0; k < k_count; ++k) {
+    BatchResult& r = results[k];
+    r.table.descriptor = kinds[k].descriptor;
+    r.table.dimension = descriptorDimension(kinds[k].descriptor);
+    r.table.parameters = descriptorParameters(kinds[k]);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!skip_reason[k][i].empty()) {
+        r.skipped.push_back({items[i].id, skip_reason[k][i]});
+        continue;
+      }
+      r.table.addRow(items[i].id, items[i].label, values[k][i]);
     }
-    result.table.addRow(items[i].id, items[i].label, values[i]);
   }
-  return result;
+  return results;
 }
 
 }  // namespace ccvfh::describe

@@ -51,4 +51,14 @@ struct BatchResult {
 BatchResult describeAll(const std::vector<DescribeItem>& items, const DescribeOptions& opt,
                         const BatchOptions& batch, const io::ProgressCallback& progress = {});
 
+// The same, and in the same pass the tables of `parts`, descriptors contained in opt.descriptor
+// (descriptorPartOffset: cvfh and color-hist in color-cvfh), so that the normals and regions
+// they share are computed once. Each part's table and skipped list are those describeAll with
+// that descriptor alone would give: its bins are cut from the whole vector, and where the whole
+// descriptor is unusable (no colour, say) the part is described on its own. Results: the whole
+// descriptor's first, then the parts in order. Throws InputError for a name that is no part.
+std::vector<BatchResult> describeAllWithParts(const std::vector<DescribeItem>& items, const DescribeOptions& opt,
+                                              const std::vector<std::string>& parts, const BatchOptions& batch,
+                                              const io::ProgressCallback& progress = {});
+
 }  // namespace ccvfh::describe

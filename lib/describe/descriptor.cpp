@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <map>
+#include <utility>
 
 #include "describe/color_histogram.hpp"
 #include "describe/color_outline.hpp"
@@ -120,6 +121,19 @@ std::vector<DescriptorPart> descriptorParts(const std::string& d) {
     parts.push_back({d, 0, di.dimension});
   }
   return parts;
+}
+
+std::optional<std::size_t> descriptorPartOffset(const std::string& whole, const std::string& part) {
+  // describeCloud builds these from the same colour and shape code paths as the parts alone.
+  static const std::map<std::pair<std::string, std::string>, std::size_t> offsets = {
+      {{"color-cvfh", "color-hist"}, 0},
+      {{"color-cvfh", "cvfh"}, kColorHistogramSize},
+      {{"color-cvfh-pcl", "color-hist"}, 0},
+      {{"color-cvfh-pcl", "cvfh-pcl"}, kColorHistogramSize},
+  };
+  const auto it = offsets.find({whole, part});
+  if (it == offsets.end()) return std::nullopt;
+  return it->second;
 }
 
 void DescribeOptions::check() const {

@@ -2,6 +2,7 @@
 // One object cloud -> one descriptor vector, for every descriptor ccvfh-describe offers.
 // Names, dimensions, layouts and defaults: docs/describe.md.
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,6 +46,13 @@ struct DescriptorPart {
   std::size_t begin = 0, size = 0;
 };
 std::vector<DescriptorPart> descriptorParts(const std::string& descriptor);
+
+// Where descriptor `part` lies inside `whole`'s vector when `whole` is built as a concatenation
+// that contains it with the same options: Color-CVFH is the 192-bin colour histogram followed by
+// CVFH (the paper's definition), so color-hist starts at 0 and cvfh at 192 of color-cvfh, and
+// likewise for the stock-PCL variants. Those bins are the same numbers, bit for bit, as
+// describing `part` alone. Empty when `part` is not such a part of `whole`.
+std::optional<std::size_t> descriptorPartOffset(const std::string& whole, const std::string& part);
 
 // Everything that changes the numbers, for the features.csv.json sidecar (ccvfh-train refuses
 // a mismatch). Only the settings the chosen descriptor uses are listed.

@@ -37,6 +37,11 @@ io::LoadedCloud partialView(const io::LoadedCloud& cloud, const std::string& key
   return out;
 }
 
+std::string partialViewKey(const DescribeItem& item) {
+  return (item.file.parent_path().filename() / item.file.filename()).generic_string() + "#view" +
+         std::to_string(item.view);
+}
+
 std::vector<DescribeItem> withPartialViews(const std::vector<DescribeItem>& items, int views) {
   std::vector<DescribeItem> out;
   out.reserve(items.size() * static_cast<std::size_t>(1 + std::max(views, 0)));

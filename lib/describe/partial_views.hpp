@@ -17,6 +17,12 @@ namespace ccvfh::describe {
 // from std::mt19937_64 seeded with FNV-1a of `key`, so every run and every shard draws the same.
 io::LoadedCloud partialView(const io::LoadedCloud& cloud, const std::string& key);
 
+// The key that draws an item's view: the names of its file and of the folder that holds it,
+// then #view<k> ("apple_1/apple_1_1_1.pcd#view1", "scene_003/object_000.pcd#view2"). Not the id,
+// which holds the path as given: the same captures in another folder must get the same views,
+// or the figures of a training set would change with where it lies.
+std::string partialViewKey(const DescribeItem& item);
+
 // Each item followed by `views` items of its partial views: id <id>#view<k>, the same file and
 // label, `view` = k (describeAll cuts them).
 std::vector<DescribeItem> withPartialViews(const std::vector<DescribeItem>& items, int views);

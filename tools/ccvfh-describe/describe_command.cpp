@@ -28,9 +28,43 @@ void addDescribeOptions(CLI::App& app, DescribeFlags& f) {
   app.add_option("--partial-views", f.partial_views, "K: also describe K partial views of every input (a side or "
                                                      "the lower part cut away, as a neighbour hides it), rows "
                                                      "<id>#view<k>; for training sets")->capture_default_str();
+  app.add_option("--also-output", f.also_output, "DESCRIPTOR=CSV: also write the features of DESCRIPTOR, a part "
+                                                 "of --descriptor (cvfh or color-hist of color-cvfh), from the same "
+                                                 "pass; the same file as a run with --descriptor DESCRIPTOR")
+      ->allow_extra_args(false);
   addDescriptorOptions(app, f.descriptor);
   addRgbdInputOptions(app, f.rgbd, false);
 }
+
+namespace {
+
+struct PartOutput {
+  std::string descriptor;
+  std::filesystem::path csv;
+};
+
+// --also-output DESCRIPTOR=CSV; with --cvfh-impl pcl, "cvfh" is the stock variant as --descriptor is.
+// Whether DESCRIPTOR is a part of --descriptor, describeAllWithParts checks before any cloud is read.
+std::vector<PartOutput> partOutputs(const std::vector<std::string>& specs, const d::DescribeOptions& opt,
+                                    const std::filesystem::path& output) {
+  std::vector<PartOutput> parts;
+  if (!specs.empty() && output == "-")
+    throw io::InputError("--also-output needs a file --output, not - (each part carries a sidecar)");
+  for (const auto& spec : specs) {
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+      throw io::InputError("--also-output " + spec + ": expected DESCRIPTOR=CSV, e.g. cvfh=cvfh.csv");
+    PartOutput p{spec.substr(0, eq), spec.substr(eq + 1)};
+    const bool stock = opt.descriptor.size() > 4 && opt.descriptor.compare(opt.descriptor.size() - 4, 4, "-pcl") == 0;
+    if (stock && p.descriptor == "cvfh") p.descriptor = "cvfh-pcl";
+    if (p.csv == output || p.csv == "-")
+      throw io::InputError("--also-output " + spec + ": give each part a file of its own, not --output's or -");
+    parts.push_back(std::move(p));
+  }
+  return parts;
+}
+
+}  // namespace
 
 int runDescribe(DescribeFlags& f) {
   if (f.output.empty()) throw io::InputError("--output is required (the features CSV to write)");
@@ -55,16 +89,28 @@ int runDescribe(DescribeFlags& f) {
   }
   if (!d::descriptorIsDeterministic(opt.descriptor))
     spdlog::warn("{} (PCL's ESFEstimation) seeds rand() from the clock: rows differ between runs", opt.descriptor);
+  const std::vector<PartOutput> parts = partOutputs(f.also_output, opt, f.output);
+  std::vector<std::string> part_names;
+  for (const auto& p : parts) part_names.push_back(p.descriptor);
   ProgressBar bar("describe");
-  const d::BatchResult r = d::describeAll(items, opt, f.batch, bar.callback());
+  const std::vector<d::BatchResult> results = d::describeAllWithParts(items, opt, part_names, f.batch, bar.callback());
   bar.finish();
+  const d::BatchResult& r = results.front();
   for (const auto& s : r.skipped) spdlog::warn("skipped {}: {}", s.id, s.reason);
-  for (const auto& s : r.skipped) extra["skipped"].push_back({{"id", s.id}, {"reason", s.reason}});
+  // One sidecar each, as a run of that descriptor alone writes it; all files renamed together.
+  std::vector<nlohmann::json> extras(results.size(), extra);
+  std::vector<io::FeatureTableFile> files;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    for (const auto& s : results[k].skipped) extras[k]["skipped"].push_back({{"id", s.id}, {"reason", s.reason}});
+    files.push_back({k == 0 ? f.output : parts[k - 1].csv, &results[k].table, extras[k]});
+  }
   if (f.output == "-") writeOutput("-", io::featureTableCsv(r.table));  // rows to read, not to train on
-  else io::writeFeatureTable(f.output, r.table, extra);
+  else io::writeFeatureTables(files);
   if (r.table.rows() == 0) spdlog::warn("no object could be described: {} is empty", f.output.string());
-  spdlog::info("described {} of {} objects ({} skipped) with {} in {:.2f} s", r.table.rows(), items.size(),
-               r.skipped.size(), opt.descriptor, elapsedSeconds());
+  std::string also;
+  for (const auto& p : parts) also += " and " + p.descriptor;
+  spdlog::info("described {} of {} objects ({} skipped) with {}{} in {:.2f} s", r.table.rows(), items.size(),
+               r.skipped.size(), opt.descriptor, also, elapsedSeconds());
   return 0;
 }
 

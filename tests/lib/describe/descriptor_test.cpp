@@ -1,9 +1,12 @@
 #include "describe/descriptor.hpp"
 
+#include <optional>
+
 #include <gtest/gtest.h>
 
 #include "describe/batch.hpp"
 #include "describe/color_histogram.hpp"
+#include "describe/partial_views.hpp"
 #include "io/input_error.hpp"
 #include "support/test_support.hpp"
 #include "test_clouds.hpp"
@@ -176,6 +179,64 @@ TEST(Batch, SegmentsFolderIdsJoinOnInputPath) {
   ::ccvfh::test::writeText(dir / "segments.json", R"({"objects": []})");
   EXPECT_THROW(collectInputs(std::vector<fs::path>{dir.path()}, ""), io::InputError);
   EXPECT_THROW(collectInputs(std::vector<fs::path>{dir / "missing"}, ""), io::InputError);
+}
+
+
+// A part described with its whole descriptor is the table that describing it alone gives: same
+// rows, same numbers, same skipped list, also where the whole one is unusable (no colour).
+TEST(Batch, PartsInOnePassEqualThePartsDescribedAlone) {
+  ::ccvfh::test::ScratchDir dir;
+  for (int k = 0; k < 3; ++k)
+    io::saveCloud(dir / ("obj_" + std::to_string(k) + ".pcd"),
+                  *testdata::boxAndCylinder(0.006f, static_cast<std::uint64_t>(k + 1)).cloud);
+  // Shape without colour: cvfh describes it, color-cvfh and color-hist skip it.
+  std::string xyz = "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  const auto shape = *testdata::boxAndCylinder(0.006f, 9).cloud;
+  xyz += "WIDTH " + std::to_string(shape.size()) + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " +
+         std::to_string(shape.size()) + "\nDATA ascii\n";
+  for (const auto& p : shape) xyz += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+  ::ccvfh::test::writeText(dir / "obj_grey.pcd", xyz);
+  const auto items = withPartialViews(collectInputs(std::vector<fs::path>{dir.path()}, "thing"), 1);
+  ASSERT_EQ(items.size(), 8u);
+  DescribeOptions whole;
+  BatchOptions batch;
+  batch.jobs = 2;
+  const auto results = describeAllWithParts(items, whole, {"cvfh", "color-hist"}, batch);
+  ASSERT_EQ(results.size(), 3u);
+  const BatchResult alone_whole = describeAll(items, whole, batch);
+  EXPECT_EQ(results[0].table.ids, alone_whole.table.ids);
+  EXPECT_EQ(results[0].table.values, alone_whole.table.values);
+  EXPECT_EQ(results[0].skipped.size(), 2u);  // the colourless cloud and its view
+  for (std::size_t k = 1; k < 3; ++k) {
+    DescribeOptions part = whole;
+    part.descriptor = k == 1 ? "cvfh" : "color-hist";
+    const BatchResult alone = describeAll(items, part, batch);
+    EXPECT_EQ(results[k].table.descriptor, part.descriptor);
+    EXPECT_EQ(results[k].table.dimension, alone.table.dimension);
+    EXPECT_EQ(results[k].table.parameters, alone.table.parameters);
+    EXPECT_EQ(results[k].table.ids, alone.table.ids);
+    EXPECT_EQ(results[k].table.values, alone.table.values) << part.descriptor;
+    ASSERT_EQ(results[k].skipped.size(), alone.skipped.size());
+    for (std::size_t i = 0; i < alone.skipped.size(); ++i) {
+      EXPECT_EQ(results[k].skipped[i].id, alone.skipped[i].id);
+      EXPECT_EQ(results[k].skipped[i].reason, alone.skipped[i].reason);
+    }
+  }
+  EXPECT_EQ(results[1].table.rows(), 8u);  // cvfh keeps the colourless cloud
+  EXPECT_EQ(results[2].table.rows(), 6u);
+  EXPECT_THROW(describeAllWithParts(items, whole, {"vfh"}, batch), io::InputError);
+  DescribeOptions shape_only = whole;
+  shape_only.descriptor = "cvfh";
+  EXPECT_THROW(describeAllWithParts(items, shape_only, {"color-hist"}, batch), io::InputError);
+}
+
+TEST(Descriptor, PartOffsetsFollowThePaperLayout) {
+  EXPECT_EQ(descriptorPartOffset("color-cvfh", "color-hist"), std::optional<std::size_t>(0));
+  EXPECT_EQ(descriptorPartOffset("color-cvfh", "cvfh"), std::optional<std::size_t>(kColorHistogramSize));
+  EXPECT_EQ(descriptorPartOffset("color-cvfh-pcl", "cvfh-pcl"), std::optional<std::size_t>(kColorHistogramSize));
+  EXPECT_FALSE(descriptorPartOffset("color-cvfh", "cvfh-pcl"));
+  EXPECT_FALSE(descriptorPartOffset("cvfh", "cvfh"));
+  EXPECT_EQ(descriptorDimension("color-cvfh"), kColorHistogramSize + descriptorDimension("cvfh"));
 }
 
 }  // namespace

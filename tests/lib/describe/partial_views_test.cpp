@@ -57,6 +57,19 @@ TEST(PartialViews, EachItemIsFollowedByItsViews) {
   EXPECT_EQ(withPartialViews(items, 0).size(), 2u);
 }
 
+// The same captures copied to another folder get the same views (the key ignores where they lie).
+TEST(PartialViews, TheKeyIsTheFileAndItsFolderNotThePath) {
+  DescribeItem a{"/data/one/rgbd-dataset/cup/cup_1/cup_1_1_1.pcd", "/data/one/rgbd-dataset/cup/cup_1/cup_1_1_1.pcd#view2", "cup", 2};
+  DescribeItem b{"elsewhere/cup_1/cup_1_1_1.pcd", "elsewhere/cup_1/cup_1_1_1.pcd#view2", "cup", 2};
+  EXPECT_EQ(partialViewKey(a), "cup_1/cup_1_1_1.pcd#view2");
+  EXPECT_EQ(partialViewKey(a), partialViewKey(b));
+  b.view = 1;
+  EXPECT_NE(partialViewKey(a), partialViewKey(b));
+  b.file = "elsewhere/cup_2/cup_1_1_1.pcd";
+  b.view = 2;
+  EXPECT_NE(partialViewKey(a), partialViewKey(b));
+}
+
 }  // namespace
 }  // namespace partial_views_test
 }  // namespace ccvfh::describe

@@ -1,6 +1,9 @@
 // ccvfh-describe end to end on generated clouds: outputs, determinism over --jobs, bad input.
 #include <cmath>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -120,6 +123,37 @@ TEST(DescribeCli, UnusableCloudIsSkippedOrStrict) {
   r = runTool("ccvfh-describe", args + " --strict");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("b_tiny.pcd"), std::string::npos) << r.err;
+}
+
+TEST(DescribeCli, AlsoOutputWritesThePartsAsTheirOwnRunsDo) {
+  test::ScratchDir dir;
+  const fs::path root = makeDataset(dir);
+  const std::string in = shellQuote(root.string()) + " -q --jobs 2";
+  auto q = [&](const char* name) { return shellQuote((dir / name).string()); };
+  auto r = runTool("ccvfh-describe", in + " --descriptor color-cvfh --output " + q("both.csv") + " --also-output cvfh=" +
+                                         q("part.csv") + " --also-output color-hist=" + q("hist.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::pair<std::string, std::string>> parts = {{"part.csv", "cvfh"}, {"hist.csv", "color-hist"}};
+  for (const auto& [part, descriptor] : parts) {
+    const auto alone = dir / ("alone-" + part);
+    r = runTool("ccvfh-describe", in + " --descriptor " + descriptor + " --output " + shellQuote(alone.string()));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(test::readText(dir / part), test::readText(alone)) << descriptor;
+    EXPECT_EQ(test::readText(dir / (part + ".json")), test::readText(alone.string() + ".json"));
+  }
+  r = runTool("ccvfh-describe", in + " --descriptor color-cvfh --output " + q("alone.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::readText(dir / "both.csv"), test::readText(dir / "alone.csv"));
+  // Not a part, no '=', or a part without a file of its own: exit 2 before any work, no file.
+  for (const std::string& bad : std::vector<std::string>{" --descriptor cvfh --also-output color-hist=" + q("x.csv"),
+                                " --also-output vfh=" + q("x.csv"), " --also-output cvfh",
+                                " --also-output cvfh=" + q("o.csv"), " --also-output cvfh=-"}) {
+    r = runTool("ccvfh-describe", in + " --output " + q("o.csv") + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("--also-output"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "x.csv"));
+    EXPECT_FALSE(fs::exists(dir / "o.csv"));
+  }
 }
 
 TEST(DescribePlot, WritesAPng) {

@@ -3,6 +3,7 @@
 // way `--partial-views` cuts (describe/partial_views.hpp: a side, 15 to 45 % of the object, hidden
 // as by an object in front), so the test runs in seconds; the Table II scenes rarely occlude.
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -67,6 +68,7 @@ TEST(OccludedObjects, AreRecognisedByAModelTrainedOnCapturesAlone) {
   EXPECT_EQ(s.rows_of.size(), 4u);
   // 43 of 48 at the commit of this test; chance is a quarter.
   EXPECT_GE(s.correct, 0.85 * s.rows) << s.correct << " of " << s.rows;
+  std::cout << "occluded captures recognised: " << s.correct << " of " << s.rows << "\n";  // the figure docs/scenes.md quotes
   for (const auto& [label, n] : s.rows_of)
     EXPECT_GE(s.correct_of.count(label) ? s.correct_of.at(label) : 0, n / 2) << label;
 }
