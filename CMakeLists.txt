@@ -141,12 +141,18 @@ function(ccvfh_sanitizer_options target)
   endif()
 endfunction()
 
+# A tool's own code (tools/: options, the command line, the glue between stages) runs once per
+# process; every loop over points or rows is in lib/, built with the build type's flags. At -O3 a
+# tool's translation unit spends most of its 30 s generating code for CLI11's header-only parser,
+# at -O1 17 s; start-up moves by a millisecond or two at most (docs/conventions.md, "Building").
+# Debug builds keep -O0.
+set(CCVFH_TOOL_OPTIMISATION $<$<NOT:$<CONFIG:Debug>>:-O1>)
 function(ccvfh_tool name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   ccvfh_sanitizer_options(${name})
   ccvfh_needs_modules(${name})
-  target_compile_options(${name} PRIVATE ${CCVFH_WARNINGS})
+  target_compile_options(${name} PRIVATE ${CCVFH_WARNINGS} ${CCVFH_TOOL_OPTIMISATION})
   target_link_libraries(${name} PRIVATE ccvfh_tool_support ${ARG_DEPENDS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endfunction()
