@@ -6,6 +6,11 @@
 # The scenes are segmented and matched once, by scripts/table2.sh's own segment part; each row
 # then describes the captures and the scene objects its way, trains on the captures and scores
 # the matched scene objects. OUT_DIR/study.md: every row's per-class F1 side by side.
+# Two more causes need scenes or captures rendered otherwise; their rows run when these are set:
+#   ISOLATED_SCENES=DIR     the validation scenes rendered with `ccvfh-synth scenes --isolate` (each
+#                           object alone): the captures' models scored on objects without occlusion
+#   SCENE_LIT_CAPTURES=DIR  the captures rendered with `ccvfh-synth objects --lighting scene`: models
+#                           trained on captures in the scenes' light, scored on the validation scenes
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 PIPELINE_NAME=table2-study
@@ -27,14 +32,21 @@ row() {
   local name=$1 d=$2 dir=$out/$1
   shift 2
   mkdir -p "$dir"
-  step "$name: describe captures" "$dir/train.csv" ccvfh-describe -q "$train_dir/rgbd-dataset" --descriptor "$d" "$@" \
+  step "$name: describe captures" "$dir/train.csv" ccvfh-describe -q "${captures:-$train_dir}/rgbd-dataset" --descriptor "$d" "$@" \
     "${train_args[@]}" --jobs "$jobs" --output "$dir/train.csv"
   step "$name: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
     "${fit_args[@]}" --output "$dir/model.yml"
   objects "$name" "$d" "$@"
+  score "$name" "$dir/model.yml" "${seg_dirs[@]}"
+}
+# score NAME MODEL SEGMENTS_DIR...: NAME's scene objects (scene-objects.csv) labelled from those
+# folders' truth and classified by MODEL; the row joins the study table.
+score() {
+  local name=$1 model=$2 dir=$out/$1
+  shift 2
   step "$name: label" "$dir/test.csv" ccvfh-dataset -q relabel "$dir/scene-objects.csv" \
-    --truth "${seg_dirs[@]/%/.truth.csv}" --output "$dir/test.csv"
-  step "$name: evaluate" "$dir/eval" ccvfh-eval -q classify --model "$dir/model.yml" "$dir/test.csv" --output "$dir/eval"
+    --truth "${@/%/.truth.csv}" --output "$dir/test.csv"
+  step "$name: evaluate" "$dir/eval" ccvfh-eval -q classify --model "$model" "$dir/test.csv" --output "$dir/eval"
   names+=("$name") metrics+=("$dir/eval/metrics.json")
 }
 objects() {
@@ -65,6 +77,27 @@ done
 train_args=(--partial-views 2)
 for w in 0.3 0.5 0.7 1.5; do fit_args=(--column-weights "0:191=$w"); row "color-cvfh-views2-colour$w" color-cvfh; done
 train_args=() fit_args=()
+
+# Occlusion alone: the same objects in the same poses, light and camera, each alone on the table,
+# scored by the captures' models of the first rows.
+if [[ -n ${ISOLATED_SCENES:-} ]]; then
+  PART=segment SHARDS=1 TASK=0 "$root/scripts/table2.sh" "$train_dir" "$ISOLATED_SCENES" "$out/isolated"
+  mapfile -t iso_dirs < <(sed -e "s#.*/#$out/isolated/segments/#" -e 's#\.pcd$##' "$out/isolated/scenes.txt")
+  for d in color-cvfh cvfh; do
+    dir=$out/$d-unoccluded
+    mkdir -p "$dir"
+    step "$d-unoccluded: describe objects" "$dir/scene-objects.csv" ccvfh-describe -q "${iso_dirs[@]}" --descriptor "$d" \
+      --jobs "$jobs" --output "$dir/scene-objects.csv"
+    score "$d-unoccluded" "$out/$d/model.yml" "${iso_dirs[@]}"
+  done
+fi
+# The light alone: captures rendered in the scenes' light, scored on the validation scenes.
+if [[ -n ${SCENE_LIT_CAPTURES:-} ]]; then
+  captures=$SCENE_LIT_CAPTURES
+  row color-cvfh-scene-light color-cvfh
+  row cvfh-scene-light cvfh
+  unset captures
+fi
 
 # The domain gap itself: the same descriptor trained on scene objects (even-numbered scenes) and
 # scored on the others. What this row gains over color-cvfh is what the captures lack.

@@ -42,7 +42,12 @@ VideoSetup videoSetup(const ObjectSetOptions& o, const ObjectModel& m, int video
   const Vec3 target = centre + Vec3(gaussian(rng, 0.01), 0, gaussian(rng, 0.01));
   const Vec3 eye = target + dist * Vec3(0, -std::cos(elev), std::sin(elev));
   s.camera = CameraPose::lookAt(eye, target, gaussian(rng, 0.015));
-  s.light.to_light = Vec3(uniform(rng, -0.6, 0.6), uniform(rng, -0.8, -0.1), uniform(rng, 0.6, 1.0)).normalized();
+  // Three draws either way, so that everything drawn after the light is the same for both (the
+  // turntable expression is the original one: its argument order is the compiler's).
+  s.light.to_light =
+      o.lighting == "scene"
+          ? Vec3(uniform(rng, -0.6, 0.6), uniform(rng, -0.6, 0.4), uniform(rng, 0.7, 1.0)).normalized()  // as scene_set.cpp
+          : Vec3(uniform(rng, -0.6, 0.6), uniform(rng, -0.8, -0.1), uniform(rng, 0.6, 1.0)).normalized();
   drawCaptureConditions(rng, s.light, s.sensor);
   s.support.z = 0;
   s.support.hsv_a = {uniform(rng, 20, 50), uniform(rng, 0.04, 0.12), uniform(rng, 0.6, 0.8)};

@@ -103,35 +103,55 @@ Layout drawLayout(const SceneSetOptions& o, const std::vector<ObjectModel>& mode
   return L;
 }
 
-}  // namespace
-
-SceneResult renderScene(const SceneSetOptions& o, int index) {
+const std::vector<ObjectModel>& sceneModels() {
   static const std::vector<ObjectModel> models = table2Models();
-  static const std::vector<Vec3> centroids = [] {
-    std::vector<Vec3> c;
-    for (const auto& m : models) c.push_back(m.shape->volumeCentroid());
-    return c;
-  }();
-  const Intrinsics k;
+  return models;
+}
+
+// The layout of scene `index` and its frame: drawn again until every object shows enough points.
+struct DrawnScene {
+  Layout layout;
+  RenderedFrame frame;
+  std::vector<int> visible;  // points per object id
+};
+
+// Pixels of each object id, for ids up to `max_id` (objects are 2, 3, ...).
+std::vector<int> visiblePoints(const RenderedFrame& fr, int max_id) {
+  std::vector<int> visible(static_cast<std::size_t>(max_id) + 1, 0);
+  for (int id : fr.id)
+    if (id >= 2) ++visible[static_cast<std::size_t>(id)];
+  return visible;
+}
+
+DrawnScene drawScene(const SceneSetOptions& o, int index) {
   Rng rng(deriveSeed(o.seed, "scene", {static_cast<std::uint64_t>(index)}));
-  Layout L;
-  RenderedFrame fr;
-  std::vector<int> visible;
+  const Intrinsics k;
+  DrawnScene d;
   for (int attempt = 0;; ++attempt) {
-    L = drawLayout(o, models, rng);
+    d.layout = drawLayout(o, sceneModels(), rng);
+    const Layout& L = d.layout;
     const bool enough = static_cast<int>(L.placed.size()) >= o.min_objects;
     if (enough) {
-      fr = renderFrame(L.placed, L.table, L.camera, k, L.light, L.sensor, {0, 0, k.width, k.height}, rng());
-      visible.assign(L.placed.size() + 2, 0);
-      for (int id : fr.id)
-        if (id >= 2) ++visible[static_cast<std::size_t>(id)];
+      d.frame = renderFrame(L.placed, L.table, L.camera, k, L.light, L.sensor, {0, 0, k.width, k.height}, rng());
+      d.visible = visiblePoints(d.frame, static_cast<int>(L.placed.size()) + 1);
       bool all = true;
-      for (std::size_t j = 0; j < L.placed.size(); ++j) all = all && visible[j + 2] >= kMinVisiblePoints;
+      for (std::size_t j = 0; j < L.placed.size(); ++j) all = all && d.visible[j + 2] >= kMinVisiblePoints;
       if (all) break;
     }
     if (attempt > 500) throw std::logic_error("renderScene: no layout with every object visible");
   }
+  return d;
+}
 
+// The cloud, labels and scene_NNN.json of a rendered frame.
+SceneResult sceneResult(const Layout& L, const RenderedFrame& fr, const std::vector<int>& visible, const std::string& name) {
+  static const std::vector<Vec3> centroids = [] {
+    std::vector<Vec3> c;
+    for (const auto& m : sceneModels()) c.push_back(m.shape->volumeCentroid());
+    return c;
+  }();
+  const std::vector<ObjectModel>& models = sceneModels();
+  const Intrinsics k;
   SceneResult res;
   res.cloud.width = static_cast<std::uint32_t>(k.width);
   res.cloud.height = static_cast<std::uint32_t>(k.height);
@@ -143,7 +163,7 @@ SceneResult renderScene(const SceneSetOptions& o, int index) {
   res.labels.width = res.cloud.width;
   res.labels.height = res.cloud.height;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  std::vector<Vec3> vis_sum(L.placed.size() + 2, Vec3::Zero());
+  std::vector<Vec3> vis_sum(visible.size(), Vec3::Zero());  // by object id
   for (int v = 0; v < k.height; ++v)
     for (int u = 0; u < k.width; ++u) {
       const std::size_t i = fr.index(u, v);
@@ -170,7 +190,6 @@ SceneResult renderScene(const SceneSetOptions& o, int index) {
   const Vec3 tcw = -Rcw * L.camera.position;
   const Vec3 n_cam = Rcw * Vec3(0, 0, 1);
   const double d_cam = -n_cam.dot(Rcw * Vec3(0, 0, L.table.z) + tcw);
-  const std::string name = sceneName(index);
   nlohmann::json objects = nlohmann::json::array();
   for (std::size_t j = 0; j < L.placed.size(); ++j) {
     const ObjectModel& m = models[L.models[j]];
@@ -208,25 +227,61 @@ SceneResult renderScene(const SceneSetOptions& o, int index) {
   return res;
 }
 
+}  // namespace
+
+SceneResult renderScene(const SceneSetOptions& o, int index) {
+  const DrawnScene d = drawScene(o, index);
+  return sceneResult(d.layout, d.frame, d.visible, sceneName(index));
+}
+
+std::vector<SceneResult> renderIsolatedObjects(const SceneSetOptions& o, int index) {
+  const DrawnScene d = drawScene(o, index);
+  const Intrinsics k;
+  std::vector<SceneResult> out;
+  for (std::size_t j = 0; j < d.layout.placed.size(); ++j) {
+    Layout alone = d.layout;
+    alone.placed = {d.layout.placed[j]};
+    alone.models = {d.layout.models[j]};
+    alone.yaw = {d.layout.yaw[j]};
+    const int kid = alone.placed[0].id;
+    const RenderedFrame fr = renderFrame(alone.placed, alone.table, alone.camera, k, alone.light, alone.sensor,
+                                         {0, 0, k.width, k.height},
+                                         deriveSeed(o.seed, "isolated", {static_cast<std::uint64_t>(index),
+                                                                         static_cast<std::uint64_t>(kid)}));
+    const std::vector<int> visible = visiblePoints(fr, kid);
+    out.push_back(sceneResult(alone, fr, visible, sceneName(index) + "_k" + std::to_string(kid)));
+  }
+  return out;
+}
+
 SceneSetSummary generateScenes(const SceneSetOptions& o, const io::ProgressCallback& progress) {
   o.check();
   io::ensureDirectory(o.output);
-  std::vector<nlohmann::json> index(static_cast<std::size_t>(o.count));
+  // Per scene index, the scenes written for it: one, or with --isolate one per object.
+  std::vector<std::vector<nlohmann::json>> written(static_cast<std::size_t>(o.count));
   io::parallelFor(static_cast<std::size_t>(o.count), o.jobs, [&](std::size_t i) {
     const int s = o.first_index + static_cast<int>(i);
-    const SceneResult r = renderScene(o, s);
-    const std::string name = sceneName(s);
-    io::saveCloud(o.output / (name + ".pcd"), r.cloud);
-    io::saveLabels(o.output / (name + "_labels.pcd"), r.labels);
-    io::writeJsonFile(o.output / (name + ".json"), r.description);
-    nlohmann::json classes = nlohmann::json::array();
-    for (const auto& ob : r.description["objects"]) classes.push_back(ob["instance"]);
-    index[i] = {{"scene", name}, {"cloud", name + ".pcd"}, {"labels", name + "_labels.pcd"}, {"json", name + ".json"},
-                {"objects", classes}};
+    const std::vector<SceneResult> results =
+        o.isolate ? renderIsolatedObjects(o, s) : std::vector<SceneResult>{renderScene(o, s)};
+    for (const SceneResult& r : results) {
+      const std::string name = r.description["scene"];
+      io::saveCloud(o.output / (name + ".pcd"), r.cloud);
+      io::saveLabels(o.output / (name + "_labels.pcd"), r.labels);
+      io::writeJsonFile(o.output / (name + ".json"), r.description);
+      nlohmann::json classes = nlohmann::json::array();
+      for (const auto& ob : r.description["objects"]) classes.push_back(ob["instance"]);
+      written[i].push_back({{"scene", name}, {"cloud", name + ".pcd"}, {"labels", name + "_labels.pcd"},
+                            {"json", name + ".json"}, {"objects", classes}});
+    }
   }, progress);
   SceneSetSummary sum;
-  sum.scenes = o.count;
-  for (const auto& e : index) sum.objects += static_cast<int>(e["objects"].size());
+  std::vector<nlohmann::json> index;
+  for (auto& w : written)
+    for (auto& e : w) {
+      sum.objects += static_cast<int>(e["objects"].size());
+      index.push_back(std::move(e));
+    }
+  sum.scenes = static_cast<int>(index.size());
   nlohmann::json models = nlohmann::json::array();
   for (const auto& m : table2Models()) models.push_back({{"class", m.category}, {"instance", m.instance}, {"model", m.description}});
   io::writeJsonFile(o.output / "scenes.json",

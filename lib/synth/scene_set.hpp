@@ -3,6 +3,7 @@
 // DIR/scene_NNN.pcd (organised 640x480 XYZRGB, optical frame, NaN = no return),
 // DIR/scene_NNN_labels.pcd (mOSD labels: 0 no return, 1 table, 10 k for object k >= 2),
 // DIR/scene_NNN.json (camera, table, objects with their true and visible centroids), DIR/scenes.json.
+// With `isolate`, scene_NNN_kK.* instead: object k of scene NNN alone.
 #include <cstdint>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct SceneResult {
 
 // One scene; a pure function of (seed, index).
 SceneResult renderScene(const SceneSetOptions& options, int index);
+
+// Scene `index` once per object, that object alone on the table (the others taken away; same
+// camera, light, table and pose; named scene_NNN_kK): the scene's objects without occlusion.
+std::vector<SceneResult> renderIsolatedObjects(const SceneSetOptions& options, int index);
 
 struct SceneSetSummary { int scenes = 0, objects = 0; };
 

@@ -22,12 +22,16 @@ void ObjectSetOptions::check() const {
   if (frames_per_video < 0 || frames_per_video > 100000)
     throw io::InputError("--frames-per-video must be between 0 (use --clouds-per-category) and 100000");
   if (max_instances < 0) throw io::InputError("--instances must be >= 0 (0: all)");
+  if (lighting != "turntable" && lighting != "scene")
+    throw io::InputError("--lighting must be turntable or scene, not \"" + lighting + "\"");
   if (jobs < 0 || jobs > 1024) throw io::InputError("--jobs must be between 0 (all cores) and 1024");
 }
 
 nlohmann::json ObjectSetOptions::toJson() const {
-  return {{"seed", seed}, {"set", set}, {"categories", categories}, {"clouds_per_category", clouds_per_category},
-          {"frames_per_video", frames_per_video}, {"max_instances", max_instances}, {"small", small}};
+  nlohmann::json j = {{"seed", seed}, {"set", set}, {"categories", categories}, {"clouds_per_category", clouds_per_category},
+                      {"frames_per_video", frames_per_video}, {"max_instances", max_instances}, {"small", small}};
+  if (lighting != "turntable") j["lighting"] = lighting;  // the default set's objects.json stays as it was
+  return j;
 }
 
 void SceneSetOptions::check() const {
@@ -40,8 +44,10 @@ void SceneSetOptions::check() const {
 }
 
 nlohmann::json SceneSetOptions::toJson() const {
-  return {{"seed", seed}, {"count", count}, {"min_objects", min_objects}, {"max_objects", max_objects},
-          {"first_index", first_index}};
+  nlohmann::json j = {{"seed", seed}, {"count", count}, {"min_objects", min_objects}, {"max_objects", max_objects},
+                      {"first_index", first_index}};
+  if (isolate) j["isolate"] = true;  // the default set's scenes.json stays as it was
+  return j;
 }
 
 }  // namespace ccvfh::synth

@@ -22,6 +22,9 @@ struct ObjectSetOptions {
   bool small = false;                     // a tenth of the paper's numbers (84 per Table I category;
                                           // 10 per Table II class, 5 "others"), for tests and quick looks
   int jobs = 0;                           // threads; 0: all cores. Never changes the files
+  // turntable: the light of a capture session; scene: its direction drawn as ccvfh-synth scenes
+  // draws it (issue 14's study: the scenes' light applied to the captures)
+  std::string lighting = "turntable";
   void check() const;                     // throws io::InputError naming the option
   nlohmann::json toJson() const;
 };
@@ -32,6 +35,9 @@ struct SceneSetOptions {
   std::uint64_t seed = 1;
   int min_objects = 3, max_objects = 5;   // objects per scene, drawn from the 6 Table II objects
   int first_index = 0;                    // number of the first scene (scene_000 by default)
+  // Each object of each scene rendered alone, the others taken away (same camera, light, table
+  // and pose): one scene per object, scene_NNN_kK (issue 14's study: objects without occlusion)
+  bool isolate = false;
   int jobs = 0;
   void check() const;
   nlohmann::json toJson() const;

@@ -29,6 +29,8 @@ SynthCommand addObjectsCommand(CLI::App& app) {
   sub->add_option("--instances", opt->max_instances, "Only the first N instances per category (0: all)")
       ->capture_default_str();
   sub->add_flag("--small", opt->small, "A tenth of the paper's numbers (84 per category; 10 per Table II class)");
+  sub->add_option("--lighting", opt->lighting, "turntable, or scene: the light's direction drawn as in `scenes` "
+                                               "(the scenes' light on the captures)")->capture_default_str();
   sub->add_option("--jobs", opt->jobs, "Threads (0: all cores); never changes the output")->capture_default_str();
   return {sub, [opt] {
             opt->check();
@@ -52,6 +54,8 @@ SynthCommand addScenesCommand(CLI::App& app) {
   sub->add_option("--min-objects", opt->min_objects, "Fewest objects per scene")->capture_default_str();
   sub->add_option("--max-objects", opt->max_objects, "Most objects per scene (at most 6)")->capture_default_str();
   sub->add_option("--first-index", opt->first_index, "Number of the first scene (to extend a set)")->capture_default_str();
+  sub->add_flag("--isolate", opt->isolate, "Each object of each scene alone, the others taken away (same camera, "
+                                           "light and pose): scene_NNN_kK, the objects without occlusion");
   sub->add_option("--jobs", opt->jobs, "Threads (0: all cores); never changes the output")->capture_default_str();
   return {sub, [opt] {
             opt->check();

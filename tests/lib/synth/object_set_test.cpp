@@ -112,6 +112,42 @@ TEST(ObjectSet, OptionsAreChecked) {
   o.categories = {};
   o.jobs = -1;
   EXPECT_THROW(o.check(), io::InputError);
+  o.jobs = 0;
+  o.lighting = "studio";
+  EXPECT_THROW(o.check(), io::InputError);
+  o.lighting = "scene";
+  EXPECT_NO_THROW(o.check());
+}
+
+// --lighting scene: the same objects, poses and cameras, another light; the default set unchanged.
+TEST(ObjectSet, SceneLightingChangesTheColoursOnly) {
+  test::ScratchDir dir;
+  ObjectSetOptions a = small(dir / "turntable"), b = small(dir / "scene");
+  b.lighting = "scene";
+  generateObjectSet(a);
+  generateObjectSet(b);
+  const auto ta = readTree(a.output / "rgbd-dataset"), tb = readTree(b.output / "rgbd-dataset");
+  ASSERT_EQ(ta.size(), tb.size());
+  std::size_t compared = 0, colour_differs = 0;
+  for (const auto& [name, text] : ta) {
+    if (name.size() < 4 || name.compare(name.size() - 4, 4, ".pcd") != 0) continue;
+    const io::LoadedCloud ca = io::loadCloud(a.output / "rgbd-dataset" / name);
+    const io::LoadedCloud cb = io::loadCloud(b.output / "rgbd-dataset" / name);
+    ASSERT_EQ(ca.cloud->size(), cb.cloud->size()) << name;  // the same geometry: same camera and pose
+    bool differs = false;
+    for (std::size_t i = 0; i < ca.cloud->size(); ++i) {
+      const auto &p = (*ca.cloud)[i], &q = (*cb.cloud)[i];
+      ASSERT_EQ(p.x, q.x) << name;
+      ASSERT_EQ(p.z, q.z) << name;
+      differs = differs || p.rgb != q.rgb;
+    }
+    ++compared;
+    colour_differs += differs;
+  }
+  EXPECT_GT(compared, 0u);
+  EXPECT_EQ(colour_differs, compared);
+  EXPECT_FALSE(a.toJson().contains("lighting"));
+  EXPECT_EQ(b.toJson()["lighting"], "scene");
 }
 
 }  // namespace

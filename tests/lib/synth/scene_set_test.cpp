@@ -90,6 +90,62 @@ TEST(SceneSet, FilesReadBackAndAreDeterministic) {
   EXPECT_EQ(scene["objects"].size(), index["scenes"][1]["objects"].size());
 }
 
+// --isolate: scene N's objects one at a time, each alone in the same pose before the same camera,
+// with at least the points it shows in the full scene (nothing hides it now).
+TEST(SceneSet, IsolatedObjectsAreTheScenesObjectsAloneAndUnhidden) {
+  SceneSetOptions o;
+  o.output = "unused";
+  o.count = 1;
+  o.seed = 3;
+  const SceneResult whole = renderScene(o, 1);
+  const std::vector<SceneResult> alone = renderIsolatedObjects(o, 1);
+  const auto& objects = whole.description["objects"];
+  ASSERT_EQ(alone.size(), objects.size());
+  for (std::size_t j = 0; j < alone.size(); ++j) {
+    const auto& d = alone[j].description;
+    const int k = objects[j]["k"];
+    EXPECT_EQ(d["scene"], "scene_001_k" + std::to_string(k));
+    EXPECT_EQ(d["cloud"], "scene_001_k" + std::to_string(k) + ".pcd");
+    ASSERT_EQ(d["objects"].size(), 1u);
+    const auto& ob = d["objects"][0];
+    EXPECT_EQ(ob["k"], k);
+    EXPECT_EQ(ob["instance"], objects[j]["instance"]);
+    EXPECT_EQ(ob["pose"], objects[j]["pose"]);
+    EXPECT_EQ(d["camera"], whole.description["camera"]);
+    EXPECT_GE(ob["visible_points"].get<std::size_t>(), objects[j]["visible_points"].get<std::size_t>());
+    std::size_t labelled = 0;
+    for (const auto& l : alone[j].labels) {
+      EXPECT_TRUE(l.label <= 1 || l.label == static_cast<std::uint32_t>(10 * k)) << l.label;
+      labelled += l.label == static_cast<std::uint32_t>(10 * k);
+    }
+    EXPECT_EQ(labelled, ob["visible_points"].get<std::size_t>());
+  }
+  // The scenes themselves are what they were: the option touches nothing of the default set.
+  SceneSetOptions iso = o;
+  iso.isolate = true;
+  EXPECT_EQ(renderScene(iso, 1).description, whole.description);
+  EXPECT_FALSE(o.toJson().contains("isolate"));
+  EXPECT_TRUE(iso.toJson()["isolate"].get<bool>());
+}
+
+TEST(SceneSet, IsolatedSetWritesOneSceneAnObject) {
+  test::ScratchDir dir;
+  SceneSetOptions o;
+  o.output = dir / "alone";
+  o.count = 2;
+  o.seed = 5;
+  o.isolate = true;
+  const SceneSetSummary sum = generateScenes(o);
+  const auto index = io::readJsonFile(o.output / "scenes.json");
+  ASSERT_EQ(index["scenes"].size(), static_cast<std::size_t>(sum.scenes));
+  EXPECT_EQ(sum.scenes, sum.objects);  // one object each
+  for (const auto& e : index["scenes"]) {
+    EXPECT_TRUE(fs::exists(o.output / e["cloud"].get<std::string>()));
+    EXPECT_TRUE(fs::exists(o.output / e["labels"].get<std::string>()));
+  }
+  EXPECT_FALSE(fs::exists(o.output / "scene_000.pcd"));
+}
+
 TEST(SceneSet, OptionsAreChecked) {
   SceneSetOptions o;
   o.output = "x";

@@ -30,8 +30,9 @@ void writeManifest(const fs::path& p, const std::string& categories, int per_cat
 
 // Runs scripts/SCRIPT with ARGS as a user would (the built tools, 2-fold cross-validation for
 // tiny sets), its output in dir/log.
-int runScript(const ScratchDir& dir, const std::string& script, const std::vector<fs::path>& args) {
-  std::string cmd = "BIN=" + shellQuote(CCVFH_TOOL_DIR) + " TRAIN_ARGS='--folds 2' JOBS=2 " +
+int runScript(const ScratchDir& dir, const std::string& script, const std::vector<fs::path>& args,
+              const std::string& env = "") {
+  std::string cmd = env + " BIN=" + shellQuote(CCVFH_TOOL_DIR) + " TRAIN_ARGS='--folds 2' JOBS=2 " +
                     shellQuote(std::string(CCVFH_SOURCE_DIR) + "/scripts/" + script);
   for (const fs::path& a : args) cmd += " " + shellQuote(a.string());
   return sh(cmd + " >" + shellQuote((dir / "log").string()) + " 2>&1");
@@ -138,14 +139,20 @@ TEST(PipelineScripts, Table2PartsWithMoreShardsThanScenesWriteWhatTheWholeRunWri
 // Issue 14's study (docs/scenes.md) on a tiny set: every row ends in the one comparison table.
 TEST(PipelineScripts, Table2StudyRunsEveryRow) {
   ScratchDir dir;
-  ASSERT_EQ(test::runTool("ccvfh-synth", "-q objects --set table2 --frames-per-video 2 --instances 1 --output " +
-                                             shellQuote((dir / "captures").string())).exit_code, 0);
-  ASSERT_EQ(test::runTool("ccvfh-synth", "-q scenes --count 12 --seed 6 --output " + shellQuote((dir / "scenes").string()))
-                .exit_code, 0);
-  ASSERT_EQ(runScript(dir, "table2-study.sh", {dir / "captures", dir / "scenes", dir / "out"}), 0) << test::readText(dir / "log");
+  const std::string captures = "-q objects --set table2 --frames-per-video 2 --instances 1 --output ";
+  ASSERT_EQ(test::runTool("ccvfh-synth", captures + shellQuote((dir / "captures").string())).exit_code, 0);
+  ASSERT_EQ(test::runTool("ccvfh-synth", captures + shellQuote((dir / "lit").string()) + " --lighting scene").exit_code, 0);
+  const std::string scenes = "-q scenes --count 12 --seed 6 --output ";
+  ASSERT_EQ(test::runTool("ccvfh-synth", scenes + shellQuote((dir / "scenes").string())).exit_code, 0);
+  ASSERT_EQ(test::runTool("ccvfh-synth", scenes + shellQuote((dir / "alone").string()) + " --isolate").exit_code, 0);
+  const std::string env = "ISOLATED_SCENES=" + shellQuote((dir / "alone").string()) +
+                          " SCENE_LIT_CAPTURES=" + shellQuote((dir / "lit").string());
+  ASSERT_EQ(runScript(dir, "table2-study.sh", {dir / "captures", dir / "scenes", dir / "out"}, env), 0)
+      << test::readText(dir / "log");
   const std::string table = test::readText(dir / "out" / "comparison" / "comparison.md");
   for (const char* column : {"color-cvfh F1-score", "colour-only F1-score", "color-cvfh-views2 F1-score",
-                             "scene-trained-odd-scenes F1-score"})
+                             "color-cvfh-unoccluded F1-score", "cvfh-unoccluded F1-score",
+                             "color-cvfh-scene-light F1-score", "scene-trained-odd-scenes F1-score"})
     EXPECT_NE(table.find(column), std::string::npos) << column << "\n" << table;
 }
 
