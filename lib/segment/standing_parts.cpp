@@ -5,10 +5,31 @@
 #include <map>
 
 
-#include "segment/footprint_polygon.hpp"
 #include "segment/part_union.hpp"
 
 namespace ccvfh::segment {
+namespace {
+
+// Parts of one object are of one material: the inside and the outside of a bowl, a bottle and its
+// handle. Their mean chromaticity (r, g over r + g + b, summed over the part so that dark pixels
+// weigh little) differs by at most 0.031 on the mOSD bowls, while two objects that meet in the
+// image differ by 0.074 (mOSD learn6) to 0.63 (Washington table_1's mug and cap); 0.05 lies
+// between, and chromaticity does not move with the shading that darkens a bowl's inside.
+constexpr float kSameMaterialChroma = 0.05f;
+
+Eigen::Vector2f meanChromaticity(const io::Cloud& cloud, const std::vector<int>& part) {
+  double r = 0, g = 0, b = 0;
+  for (int i : part) {
+    r += cloud[i].r;
+    g += cloud[i].g;
+    b += cloud[i].b;
+  }
+  const double sum = r + g + b;
+  if (sum <= 0) return Eigen::Vector2f(1.0f / 3, 1.0f / 3);  // black: no colour to tell apart
+  return Eigen::Vector2f(static_cast<float>(r / sum), static_cast<float>(g / sum));
+}
+
+}  // namespace
 
 std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
                                                   const std::vector<std::pair<int, int>>& creases,
@@ -19,9 +40,9 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
   std::vector<int> owner(cloud.size(), -1);
   std::vector<char> standing(parts.size(), 0);
   std::vector<float> top(parts.size(), 0), bottom(parts.size(), 0);
-  // Table-plane coordinates for footprints.
+  std::vector<Eigen::Vector2f> chroma(parts.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) chroma[k] = meanChromaticity(cloud, parts[k]);
   const Eigen::Vector3f n = support.head<3>();
-  const Eigen::Vector3f e1 = n.unitOrthogonal(), e2 = n.cross(e1);
   for (std::size_t k = 0; k < parts.size(); ++k) {
     std::vector<float> height;
     height.reserve(parts[k].size());
@@ -54,15 +75,6 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
         if (down >= 0) { ++touching[{std::min(a, down), std::max(a, down)}]; break; }
       }
     }
-  auto footprint = [&](const std::vector<int>& part) {
-    std::vector<Eigen::Vector2f> pts;
-    pts.reserve(part.size());
-    for (int i : part) {
-      const Eigen::Vector3f p = cloud[i].getVector3fMap();
-      pts.emplace_back(e1.dot(p), e2.dot(p));
-    }
-    return pts;
-  };
   UnionFind uf(parts.size());
   const float up_cos = std::cos(15.0f * static_cast<float>(M_PI) / 180.0f);
   auto meanDepth = [&](int k) {
@@ -81,6 +93,8 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
   };
   for (const auto& [pair, count] : touching) {
     if (count < 5) continue;
+    // Every rule below joins parts of one object; parts of two materials are two objects.
+    if ((chroma[pair.first] - chroma[pair.second]).norm() >= kSameMaterialChroma) continue;
     if (normals && standing[pair.first] != standing[pair.second]) {
       const int hanging = standing[pair.first] ? pair.second : pair.first;
       const int other = hanging == pair.first ? pair.second : pair.first;
@@ -91,16 +105,8 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
       continue;
     }
     if (!standing[pair.first] || !standing[pair.second]) continue;
-    const int big = parts[pair.first].size() >= parts[pair.second].size() ? pair.first : pair.second;
-    const int small = big == pair.first ? pair.second : pair.first;
-    const std::vector<Eigen::Vector2f> hull = convexHull(footprint(parts[big]));
-    const auto pts = footprint(parts[small]);
-    const std::size_t inside = countCovered(pts, hull);
-    // Two solid objects cannot share floor space: a part standing inside another's footprint is
-    // its inside (a bowl's inner wall, a bottle's grip), not a second object.
     // An open container's inside and outside end at the same rim (see the header for the caveat).
-    const bool same_rim = std::abs(top[pair.first] - top[pair.second]) < 0.01f && count >= 20;
-    if (inside >= 0.8 * pts.size() || same_rim) uf.unite(pair.first, pair.second);
+    if (std::abs(top[pair.first] - top[pair.second]) < 0.01f && count >= 20) uf.unite(pair.first, pair.second);
   }
   return joinParts(parts, uf);
 }

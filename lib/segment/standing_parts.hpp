@@ -12,16 +12,16 @@
 
 namespace ccvfh::segment {
 
-// Re-joins touching parts (within 3 pixels in the image) that both stand on the support plane
-// (their lowest percentile is below `standing_height`) when either (a) the smaller one lies, seen
-// from above, inside the convex footprint of the larger (two solid objects cannot share floor
-// space: it is the grip of a bottle), or (b) both end at the same height (within 1 cm) along a
-// boundary of at least 20 pixels: the inside and the outside of one open container end at its
-// rim. (b) is a heuristic; it wrongly joins two equally tall objects, one behind the other, that
-// touch in the image (mOSD learn6). (c) with `normals`: a part that does not stand on the table
-// and has no up-facing surface (15 degrees) of the part it touches just under its lowest points
-// is not carried by it: nothing holds it up but that part (a bottle's handle cut off at a depth
-// jump), so it is joined to it. `creases` is unused for now (kept for a crease-based rule).
+// Re-joins touching parts (within 3 pixels in the image) of one material (mean chromaticity within
+// 0.05: two objects that meet in the image are seldom of one colour, the parts of one object are)
+// when (a) both stand on the support plane (their lowest percentile is below `standing_height`)
+// and end at the same height (within 1 cm) along a boundary of at least 20 pixels: the inside and
+// the outside of one open container end at its rim. (a) is a heuristic; it wrongly joins two
+// equally tall objects of one colour, one behind the other, that touch in the image. (b) with
+// `normals`: a part that does not stand on the table and has no up-facing surface (15 degrees) of
+// the part it touches just under its lowest points is not carried by it: nothing holds it up but
+// that part (a bottle's handle cut off at a depth jump), so it is joined to it. `creases` is
+// unused for now (kept for a crease-based rule).
 std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
                                                   const std::vector<std::pair<int, int>>& creases,
                                                   const Eigen::Vector4f& support, float standing_height,
