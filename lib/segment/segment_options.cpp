@@ -23,6 +23,8 @@ void SegmentOptions::check() const {
   require(plane_iterations >= 1, "--plane-iterations must be >= 1");
   require(max_planes >= 0, "--max-planes must be >= 0");
   require(min_plane_inliers >= 3, "--min-plane-inliers must be >= 3");
+  require(std::isfinite(max_support_tilt_deg) && max_support_tilt_deg > 0 && max_support_tilt_deg <= 180,
+          "--max-support-tilt must be in (0, 180] degrees");
   require(!min_height || (std::isfinite(*min_height) && *min_height >= 0), "--min-height must be >= 0");
   require(std::isfinite(cluster_tolerance) && cluster_tolerance > 0, "--cluster-tolerance must be > 0");
   require(min_cluster_size >= 1, "--min-cluster-size must be >= 1");
@@ -49,6 +51,7 @@ nlohmann::json SegmentOptions::toJson(const std::string& method_run) const {
           {"plane_iterations", plane_iterations},
           {"max_planes", max_planes},
           {"min_plane_inliers", min_plane_inliers},
+          {"max_support_tilt_deg", shortestDouble(max_support_tilt_deg)},
           {"min_height", shortestDouble(minHeight(method_run))},
           {"within_support", within_support},
           {"cluster_tolerance", shortestDouble(cluster_tolerance)},

@@ -30,6 +30,12 @@ struct SegmentOptions {
   int plane_iterations = 200;
   int max_planes = 1;
   int min_plane_inliers = 5000;       // smaller planes are not support planes
+  // organized only: the support faces up. A Kinect on a robot or in a hand is held upright, so the
+  // table's normal (towards the camera) is the image's up direction (-y in the optical frame)
+  // tilted by the camera's pitch. A plane whose normal is farther than this from -y (a wall, a
+  // window, a cupboard door) is removed as a plane but is not the support, and the search goes on.
+  // 180 accepts any plane (a camera rolled on its side).
+  float max_support_tilt_deg = 75.0f;
 
   // What counts as "above the support plane": farther than this from it, towards the camera.
   // Unset: minHeight(), organized 8 mm (as its band), ransac-euclidean 1 cm.

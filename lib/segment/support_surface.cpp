@@ -18,6 +18,9 @@ constexpr int kPlaneGridStep = 4;  // plane candidates: every 4th pixel in each 
 constexpr float kSupportMargin = 0.02f;
 constexpr float kOutlineBand = 0.02f;
 
+// Planes tried beyond --max-planes when the largest ones face sideways: a corner shows two walls.
+constexpr int kMaxWalls = 2;
+
 float heightAbove(const Eigen::Vector4f& c, const pcl::PointXYZRGB& p) {
   return c[0] * p.x + c[1] * p.y + c[2] * p.z + c[3];
 }
@@ -115,7 +118,10 @@ std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptio
   po.iterations = opt.plane_iterations;
   po.min_inliers = static_cast<std::size_t>(
       std::max(3, opt.min_plane_inliers / (kPlaneGridStep * kPlaneGridStep)));
-  for (int k = 0; k < opt.max_planes; ++k) {
+  std::vector<PlaneModel> walls;
+  const float up_cos = std::cos(opt.max_support_tilt_deg * static_cast<float>(M_PI) / 180.0f);
+  // The seeds follow the attempts, so that a scene without a wall draws what it always drew.
+  for (int k = 0; static_cast<int>(planes.size()) < opt.max_planes && k < opt.max_planes + kMaxWalls; ++k) {
     std::vector<int> candidates;
     for (int v = kPlaneGridStep / 2; v < h; v += kPlaneGridStep)
       for (int u = kPlaneGridStep / 2; u < w; u += kPlaneGridStep)
@@ -123,6 +129,9 @@ std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptio
     po.seed = opt.seed + static_cast<std::uint64_t>(k);
     const auto plane = fitPlane(cloud, candidates, po, nullptr);
     if (!plane) break;
+    // The coefficients face the camera (points above the plane are on the camera's side).
+    const bool wall = -(*plane)[1] < up_cos;
+    const bool support = !wall && planes.empty();
     // Full-resolution inliers of the refined plane are removed.
     std::size_t inliers = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -130,14 +139,20 @@ std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptio
       const float dist = std::abs(heightAbove(*plane, cloud[i])), band = planeBand(po, cloud[i].z);
       // The outline is traced in a wider band: a table's own residuals are speckled at the
       // removal band's edge, and its outline must not fall apart with them.
-      if (k == 0 && !support_inlier.empty()) support_inlier[i] = dist <= std::max(kOutlineBand, band);
+      if (support && !support_inlier.empty()) support_inlier[i] = dist <= std::max(kOutlineBand, band);
       if (dist <= band) {
         keep[i] = 0;
         ++inliers;
       }
     }
     if (inliers < static_cast<std::size_t>(opt.min_plane_inliers)) break;
-    planes.push_back({*plane, inliers});
+    (wall ? walls : planes).push_back({*plane, inliers});
+  }
+  // No plane faces up (a camera looking straight down, or a wall alone): the largest plane is the
+  // support, as it was before walls were told apart, without an outline (none was traced for it).
+  if (planes.empty() && !walls.empty()) {
+    planes.push_back(walls.front());
+    walls.erase(walls.begin());
   }
   if (!planes.empty()) {
     const Eigen::Vector4f c = planes.front().coefficients;
@@ -150,6 +165,8 @@ std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptio
                                   outline->e2);
     }
   }
+  // The support stays first (segments.json "plane", every later step); the walls follow it.
+  planes.insert(planes.end(), walls.begin(), walls.end());
   return planes;
 }
 

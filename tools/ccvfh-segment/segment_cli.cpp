@@ -22,6 +22,10 @@ void addSegmentOptions(CLI::App& app, segment::SegmentOptions& o) {
       ->capture_default_str();
   app.add_option("--min-plane-inliers", o.min_plane_inliers, "smaller planes are not removed")
       ->capture_default_str();
+  app.add_option("--max-support-tilt", o.max_support_tilt_deg,
+                 "organized: the support's normal is at most this far from the image's up direction, degrees; "
+                 "a steeper plane (a wall) is removed but is not the support (180: any plane)")
+      ->capture_default_str();
   app.add_option_function<float>(
       "--min-height", [&o](const float& v) { o.min_height = v; },
       "keep only points this far above the support plane, metres (default 0.008 organized, 0.01 ransac-euclidean)");

@@ -41,6 +41,32 @@ TEST(RealScenes, MilkCartonDetergentAndCloroxAreOneObjectEachAndTheFloorIsGone) 
     for (int i : o.indices) ASSERT_GT(c.head<3>().dot((*lc.cloud)[i].getVector3fMap()) + c[3], 0.0f);
 }
 
+// Washington table_1 frame 8 faces the corner: the wall on the right is a larger plane than the
+// table. The support is the table all the same, and the soda can on it is one object (its labelled
+// box in table_1.mat, 0-based inclusive pixels: columns 160-217, rows 241-336).
+TEST(RealScenes, WashingtonFrameWhereTheWallIsTheLargestPlane) {
+  CCVFH_REQUIRE_REAL_DATA(path, "wrgbd-scenes/table_1/table_1_8.png");
+  const io::LoadedCloud lc = io::loadCloud(path);
+  const Segmentation seg = segmentScene(*lc.cloud, SegmentOptions{});
+  ASSERT_TRUE(seg.support);
+  EXPECT_GT(-seg.support->coefficients[1], 0.5f);  // faces up in the image; the wall's is about -0.1
+  const int w = static_cast<int>(lc.cloud->width);
+  double best = 0;
+  for (const auto& o : seg.objects) {
+    int u0 = w, u1 = -1, v0 = 1 << 20, v1 = -1;
+    for (int i : o.indices) {
+      u0 = std::min(u0, i % w), u1 = std::max(u1, i % w);
+      v0 = std::min(v0, i / w), v1 = std::max(v1, i / w);
+    }
+    const int iu = std::max(0, std::min(u1, 217) - std::max(u0, 160) + 1);
+    const int iv = std::max(0, std::min(v1, 336) - std::max(v0, 241) + 1);
+    const double inter = double(iu) * iv;
+    const double uni = double(u1 - u0 + 1) * (v1 - v0 + 1) + 58.0 * 96 - inter;
+    best = std::max(best, inter / uni);
+  }
+  EXPECT_GE(best, 0.5);
+}
+
 // A few mOSD learn scenes per group, scored like ccvfh-eval segmentation does.
 TEST(RealScenes, MosdObjectF1OnAFewScenesPerGroup) {
   CCVFH_REQUIRE_REAL_DATA(dir, "mosd-learn");

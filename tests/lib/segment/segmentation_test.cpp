@@ -102,6 +102,31 @@ TEST(Segmentation, SplitsABoxStandingOnABox) {
   for (const auto& [obj, iou] : bestIou(scene, seg)) EXPECT_GT(iou, 0.7) << "object " << obj;
 }
 
+// A wall behind the table that fills more of the frame than the table (Washington table_1, frames
+// 1-11, the camera facing the corner): the wall is removed but the support is the table, and the
+// box on the table is found. Accepting any plane (--max-support-tilt 180) shows the scene does test
+// it: then the wall is the support and the box goes with the table.
+TEST(Segmentation, AWallLargerThanTheTableIsNotTheSupport) {
+  const auto scene = test::renderScene(320, 240,
+                                       {{0.0f, 1.0f, 0.08f, 0.06f, 0.10f, 0, 200, 30, 30},
+                                        {0.0f, 1.65f, 1.5f, 0.05f, 2.0f, 0, 220, 220, 200}},
+                                       {}, 0.0005f);
+  const float up_cos = std::cos(75.0f * static_cast<float>(M_PI) / 180.0f);
+  SegmentOptions any;
+  any.max_support_tilt_deg = 180;
+  const Segmentation old = segmentScene(*scene.cloud, any);
+  ASSERT_TRUE(old.support);
+  ASSERT_LT(-old.support->coefficients[1], up_cos) << "the wall must be the largest plane";
+  const Segmentation seg = segmentScene(*scene.cloud, SegmentOptions{});
+  ASSERT_TRUE(seg.support);
+  EXPECT_GT(-seg.support->coefficients[1], up_cos);  // faces up in the image
+  ASSERT_EQ(seg.planes.size(), 2u);                  // the table first, then the wall
+  EXPECT_LT(-seg.planes[1].coefficients[1], up_cos);
+  const auto iou = bestIou(scene, seg);
+  ASSERT_FALSE(iou.empty());
+  EXPECT_GT(iou.begin()->second, 0.85) << "object " << iou.begin()->first;  // the box, not the wall
+}
+
 // A frame stored as only its valid points, in row order (as some mOSD scenes are).
 io::Cloud validPointsOnly(const io::Cloud& cloud) {
   io::Cloud flat;
@@ -193,6 +218,18 @@ TEST(Segmentation, OptionsCheckNamesTheOption) {
   o = SegmentOptions{};
   o.max_cluster_size = 10;
   EXPECT_THROW(o.check(), io::InputError);
+  for (float tilt : {0.0f, -5.0f, 181.0f, std::numeric_limits<float>::quiet_NaN()}) {
+    o = SegmentOptions{};
+    o.max_support_tilt_deg = tilt;
+    try {
+      o.check();
+      ADD_FAILURE() << tilt;
+    } catch (const io::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--max-support-tilt"), std::string::npos);
+    }
+  }
+  o.max_support_tilt_deg = 180;
+  EXPECT_NO_THROW(o.check());
 }
 
 TEST(Segmentation, OverlayHasTheFrameSize) {
