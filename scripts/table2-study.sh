@@ -11,6 +11,8 @@
 #                           object alone): the captures' models scored on objects without occlusion
 #   SCENE_LIT_CAPTURES=DIR  the captures rendered with `ccvfh-synth objects --lighting scene`: models
 #                           trained on captures in the scenes' light, scored on the validation scenes
+#   FAR_CAPTURES=DIR        the captures rendered with `ccvfh-synth objects --capture-distance 0.75 1.25`:
+#                           filmed from the scenes' distances instead of 0.62-0.9 m
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 PIPELINE_NAME=table2-study
@@ -96,6 +98,13 @@ if [[ -n ${SCENE_LIT_CAPTURES:-} ]]; then
   captures=$SCENE_LIT_CAPTURES
   row color-cvfh-scene-light color-cvfh
   row cvfh-scene-light cvfh
+  unset captures
+fi
+# The distance alone: captures filmed as far away as the scenes' camera is.
+if [[ -n ${FAR_CAPTURES:-} ]]; then
+  captures=$FAR_CAPTURES
+  row color-cvfh-scene-distance color-cvfh
+  row cvfh-scene-distance cvfh
   unset captures
 fi
 

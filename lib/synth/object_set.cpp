@@ -36,7 +36,7 @@ VideoSetup videoSetup(const ObjectSetOptions& o, const ObjectModel& m, int video
   VideoSetup s;
   // The Washington objects were filmed at roughly 0.6 to 1 m; large boxes need the far end.
   const double radius = m.shape->boundingRadius();
-  const double dist = uniform(rng, 0.62, 0.9) + 1.2 * std::max(0.0, radius - 0.05);
+  const double dist = uniform(rng, o.capture_distance[0], o.capture_distance[1]) + 1.2 * std::max(0.0, radius - 0.05);
   const double elev = (kElevationDeg[video_index] + gaussian(rng, 1.5)) * kPi / 180;
   const Vec3 centre = m.rest_rotation * m.shape->boundingCentre() + Vec3(0, 0, m.rest_height);
   const Vec3 target = centre + Vec3(gaussian(rng, 0.01), 0, gaussian(rng, 0.01));

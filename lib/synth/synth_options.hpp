@@ -1,5 +1,6 @@
 #pragma once
 // What ccvfh-synth can be asked to make. Defaults give the paper's set sizes.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -25,6 +26,10 @@ struct ObjectSetOptions {
   // turntable: the light of a capture session; scene: its direction drawn as ccvfh-synth scenes
   // draws it (issue 14's study: the scenes' light applied to the captures)
   std::string lighting = "turntable";
+  // Camera distance to the object's centre, metres, drawn uniformly per video (plus a margin for
+  // large objects): the Washington captures' 0.62-0.9 m by default; issue 14's study also renders
+  // them at the scenes' 0.75-1.25 m.
+  std::array<double, 2> capture_distance{0.62, 0.9};
   void check() const;                     // throws io::InputError naming the option
   nlohmann::json toJson() const;
 };

@@ -31,6 +31,9 @@ SynthCommand addObjectsCommand(CLI::App& app) {
   sub->add_flag("--small", opt->small, "A tenth of the paper's numbers (84 per category; 10 per Table II class)");
   sub->add_option("--lighting", opt->lighting, "turntable, or scene: the light's direction drawn as in `scenes` "
                                                "(the scenes' light on the captures)")->capture_default_str();
+  sub->add_option("--capture-distance", opt->capture_distance,
+                  "MIN MAX: camera distance to the object, metres, drawn per video (the scenes': 0.75 1.25)")
+      ->capture_default_str();
   sub->add_option("--jobs", opt->jobs, "Threads (0: all cores); never changes the output")->capture_default_str();
   return {sub, [opt] {
             opt->check();

@@ -1,5 +1,6 @@
 #include "synth/object_set.hpp"
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -117,6 +118,38 @@ TEST(ObjectSet, OptionsAreChecked) {
   EXPECT_THROW(o.check(), io::InputError);
   o.lighting = "scene";
   EXPECT_NO_THROW(o.check());
+  for (std::array<double, 2> d : {std::array<double, 2>{0.9, 0.62}, {0.1, 0.9}, {0.62, 4.0}}) {
+    o.capture_distance = d;
+    EXPECT_THROW(o.check(), io::InputError) << d[0] << " " << d[1];
+  }
+  o.capture_distance = {1.0, 1.0};
+  EXPECT_NO_THROW(o.check());
+}
+
+// --capture-distance: the same objects filmed from farther away; the default set unchanged.
+TEST(ObjectSet, CaptureDistanceMovesTheCamera) {
+  test::ScratchDir dir;
+  ObjectSetOptions a = small(dir / "near"), b = small(dir / "far");
+  b.capture_distance = {1.2, 1.25};
+  generateObjectSet(a);
+  generateObjectSet(b);
+  const auto ta = readTree(a.output / "rgbd-dataset");
+  std::size_t compared = 0;
+  for (const auto& [name, text] : ta) {
+    if (name.size() < 4 || name.compare(name.size() - 4, 4, ".pcd") != 0) continue;
+    auto meanDepth = [&](const std::filesystem::path& p) {
+      const io::LoadedCloud c = io::loadCloud(p);
+      double z = 0;
+      for (const auto& q : *c.cloud) z += q.z;
+      return z / static_cast<double>(c.cloud->size());
+    };
+    // Default 0.62-0.9 m (plus up to 0.1 m for the largest objects) against at least 1.2 m.
+    EXPECT_LT(meanDepth(a.output / "rgbd-dataset" / name) + 0.2, meanDepth(b.output / "rgbd-dataset" / name)) << name;
+    ++compared;
+  }
+  EXPECT_GT(compared, 0u);
+  EXPECT_FALSE(a.toJson().contains("capture_distance"));
+  EXPECT_EQ(b.toJson()["capture_distance"][0].get<double>(), 1.2);
 }
 
 // --lighting scene: the same objects, poses and cameras, another light; the default set unchanged.

@@ -142,17 +142,21 @@ TEST(PipelineScripts, Table2StudyRunsEveryRow) {
   const std::string captures = "-q objects --set table2 --frames-per-video 2 --instances 1 --output ";
   ASSERT_EQ(test::runTool("ccvfh-synth", captures + shellQuote((dir / "captures").string())).exit_code, 0);
   ASSERT_EQ(test::runTool("ccvfh-synth", captures + shellQuote((dir / "lit").string()) + " --lighting scene").exit_code, 0);
+  ASSERT_EQ(test::runTool("ccvfh-synth", captures + shellQuote((dir / "far").string()) + " --capture-distance 0.75 1.25")
+                .exit_code, 0);
   const std::string scenes = "-q scenes --count 12 --seed 6 --output ";
   ASSERT_EQ(test::runTool("ccvfh-synth", scenes + shellQuote((dir / "scenes").string())).exit_code, 0);
   ASSERT_EQ(test::runTool("ccvfh-synth", scenes + shellQuote((dir / "alone").string()) + " --isolate").exit_code, 0);
   const std::string env = "ISOLATED_SCENES=" + shellQuote((dir / "alone").string()) +
-                          " SCENE_LIT_CAPTURES=" + shellQuote((dir / "lit").string());
+                          " SCENE_LIT_CAPTURES=" + shellQuote((dir / "lit").string()) +
+                          " FAR_CAPTURES=" + shellQuote((dir / "far").string());
   ASSERT_EQ(runScript(dir, "table2-study.sh", {dir / "captures", dir / "scenes", dir / "out"}, env), 0)
       << test::readText(dir / "log");
   const std::string table = test::readText(dir / "out" / "comparison" / "comparison.md");
   for (const char* column : {"color-cvfh F1-score", "colour-only F1-score", "color-cvfh-views2 F1-score",
                              "color-cvfh-unoccluded F1-score", "cvfh-unoccluded F1-score",
-                             "color-cvfh-scene-light F1-score", "scene-trained-odd-scenes F1-score"})
+                             "color-cvfh-scene-light F1-score", "color-cvfh-scene-distance F1-score",
+                             "cvfh-scene-distance F1-score", "scene-trained-odd-scenes F1-score"})
     EXPECT_NE(table.find(column), std::string::npos) << column << "\n" << table;
 }
 
