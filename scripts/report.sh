@@ -39,7 +39,10 @@ $(for d in cvfh color-cvfh; do printf '| %s | %s |\n' "$d" "$(grep -E '^ +(kerne
 ## Table II — tabletop scenes, CVFH vs Color-CVFH
 The paper's two descriptors trained on the captures as the paper does, and beside them Color-CVFH
 trained on the captures and two partial views of each (\`ccvfh-describe --partial-views 2\`, chosen
-on validation scenes, docs/scenes.md), "Color-CVFH + views".
+on validation scenes, docs/scenes.md), "Color-CVFH + views"; when the reproduction made them, also
+Color-CVFH trained on captures filmed as the scenes film the objects (their distances and light:
+\`ccvfh-synth objects --capture-distance 0.75 1.25 --lighting scene\`) and two partial views of each,
+"Color-CVFH + matched captures", what the validation scenes' rows together chose.
 Objects are segmented with \`$(grep -m1 '"method"' "$(find "$results/table2/segments" -name segments.json | sort | head -1)" | sed 's/.*: "\(.*\)".*/\1/')\`;
 only segments that match a ground-truth object (IoU >= 0.5) are classified.
 
@@ -51,7 +54,7 @@ $(json_block "$results/table2/segmentation.json" overall)
 $(cat "$results/table2/comparison/comparison.md")
 
 Confusion matrices: \`$results/table2/cvfh/eval/confusion.png\`, \`$results/table2/color-cvfh/eval/confusion.png\`,
-\`$results/table2/color-cvfh-views/eval/confusion.png\`.
+\`$results/table2/color-cvfh-views/eval/confusion.png\`$([[ -d $results/table2/color-cvfh-matched ]] && printf ', `%s`' "$results/table2/color-cvfh-matched/eval/confusion.png").
 
 ## Grasp run (UR5, Color-CVFH classifier of Table II)
 | scene | objects | planned | plan check | worst grasp-point error vs true visible centroid (m) |

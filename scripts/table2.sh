@@ -23,10 +23,15 @@ descriptors=(cvfh color-cvfh)
 # One model per training; the scene objects are described once per descriptor. color-cvfh-views
 # is the paper's Color-CVFH trained on the captures and two partial views of each
 # (`ccvfh-describe --partial-views 2`), what issue 14's validation scenes chose (docs/scenes.md);
-# it is reported beside the paper's two.
+# it is reported beside the paper's two. With MATCHED_CAPTURES=DIR (the same objects filmed as the
+# scenes film them: `ccvfh-synth objects --capture-distance 0.75 1.25 --lighting scene`), a fourth,
+# color-cvfh-matched: those captures and two partial views of each, what the study's rows together
+# chose (docs/scenes.md).
 trainings=(cvfh color-cvfh color-cvfh-views)
-training_descriptor() { if [[ $1 == color-cvfh-views ]]; then echo color-cvfh; else echo "$1"; fi; }
-training_args() { if [[ $1 == color-cvfh-views ]]; then echo --partial-views 2; fi; }
+[[ -z ${MATCHED_CAPTURES:-} ]] || trainings+=(color-cvfh-matched)
+training_descriptor() { if [[ $1 == color-cvfh-* ]]; then echo color-cvfh; else echo "$1"; fi; }
+training_args() { if [[ $1 == color-cvfh-* ]]; then echo --partial-views 2; fi; }
+training_captures() { if [[ $1 == color-cvfh-matched ]]; then echo "$MATCHED_CAPTURES"; else echo "$train_dir"; fi; }
 require_tools ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-dataset
 mkdir -p "$out/segments"
 
@@ -45,7 +50,7 @@ describe_train() {
   mkdir -p "$out/$1"
   # shellcheck disable=SC2046  # the arguments are words or none
   describe_step "describe training $1" "$out/$1/train.csv" "$(training_descriptor "$1")" $(training_args "$1") \
-    "$train_dir/rgbd-dataset"
+    "$(training_captures "$1")/rgbd-dataset"
 }
 describe_scenes() { mkdir -p "$out/$1"; describe_step "describe scene objects $1" "$out/$1/scene-objects.csv" "$1" "${seg_dirs[@]}"; }
 
@@ -96,8 +101,11 @@ classify() {
   step "evaluate $d" "$out/$d/eval" ccvfh-eval classify --model "$out/$d/model.yml" "$out/$d/test.csv" --output "$out/$d/eval"
 }
 compare() {
-  step "compare" "$out/comparison" ccvfh-eval compare "$out/cvfh/eval/metrics.json" "$out/color-cvfh/eval/metrics.json" \
-    "$out/color-cvfh-views/eval/metrics.json" --names "CVFH,Color-CVFH,Color-CVFH + views" --paper table2 --paper-results "$root/data-manifests/paper-results.json" --output "$out/comparison"
+  local metrics=() names="CVFH,Color-CVFH,Color-CVFH + views"
+  for t in "${trainings[@]}"; do metrics+=("$out/$t/eval/metrics.json"); done
+  [[ -z ${MATCHED_CAPTURES:-} ]] || names+=",Color-CVFH + matched captures"
+  step "compare" "$out/comparison" ccvfh-eval compare "${metrics[@]}" --names "$names" --paper table2 \
+    --paper-results "$root/data-manifests/paper-results.json" --output "$out/comparison"
   log "Table II: $out/comparison/comparison.md"
 }
 everything() {

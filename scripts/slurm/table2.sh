@@ -15,7 +15,9 @@ pipeline_run table2.sh "$3" "$@"
 # The scenes' segmentation and the training features need nothing else; the scene objects need
 # every scene segmented. finish runs after any outcome, so that it names a failed shard.
 submit segment "$w" "" PART=segment SHARDS="$w" -- "${run[@]}"; segment=$job
-submit describe-train $((3 * w)) "" PART=describe-train SHARDS="$w" -- "${run[@]}"; train=$job
+trainings=3  # scripts/table2.sh's, and one more with matched captures
+[[ -z ${MATCHED_CAPTURES:-} ]] || trainings=4
+submit describe-train $((trainings * w)) "" PART=describe-train SHARDS="$w" -- "${run[@]}"; train=$job
 submit describe-scenes $((2 * w)) "afterok:$segment" PART=describe-scenes SHARDS="$w" -- "${run[@]}"
 submit finish 1 "afterany:$train:$job" PART=finish SHARDS="$w" -- "${run[@]}"
 submitted "Table II: $3/comparison/comparison.md"

@@ -96,18 +96,22 @@ TEST(PipelineScripts, Table2RunsOnAUsersCapturesAndScenes) {
 }
 
 // scripts/table2.sh's parts run one by one, as cluster tasks would, with more shards than scenes
-// (so some slices are empty): the same files as the whole run in another folder.
+// (so some slices are empty): the same files as the whole run in another folder. With matched
+// captures, as scripts/reproduce.mk runs it: four trainings.
 TEST(PipelineScripts, Table2PartsWithMoreShardsThanScenesWriteWhatTheWholeRunWrites) {
   ScratchDir dir;
-  ASSERT_EQ(test::runTool("ccvfh-synth", "-q objects --set table2 --frames-per-video 2 --instances 1 --output " +
-                                             shellQuote((dir / "captures").string())).exit_code, 0);
+  const std::string captures = "-q objects --set table2 --frames-per-video 2 --instances 1 --output ";
+  ASSERT_EQ(test::runTool("ccvfh-synth", captures + shellQuote((dir / "captures").string())).exit_code, 0);
+  ASSERT_EQ(test::runTool("ccvfh-synth", captures + shellQuote((dir / "matched").string()) +
+                                             " --capture-distance 0.75 1.25 --lighting scene").exit_code, 0);
   ASSERT_EQ(test::runTool("ccvfh-synth", "-q scenes --count 3 --seed 4 --output " + shellQuote((dir / "scenes").string()))
                 .exit_code, 0);
   // Each run in a folder of its own with the output folder "out": ids and paths then read the same.
   const auto run = [&](const std::string& where, const std::string& env) {
     fs::create_directories(dir / where);
     return sh("cd " + shellQuote((dir / where).string()) + " && BIN=" + shellQuote(CCVFH_TOOL_DIR) +
-              " TRAIN_ARGS='--folds 2' JOBS=1 " + env + " " + shellQuote(std::string(CCVFH_SOURCE_DIR) + "/scripts/table2.sh") +
+              " TRAIN_ARGS='--folds 2' JOBS=1 MATCHED_CAPTURES=" + shellQuote((dir / "matched").string()) + " " + env +
+              " " + shellQuote(std::string(CCVFH_SOURCE_DIR) + "/scripts/table2.sh") +
               " " + shellQuote((dir / "captures").string()) + " " + shellQuote((dir / "scenes").string()) + " out >" +
               shellQuote((dir / "log").string()) + " 2>&1");
   };
@@ -120,8 +124,9 @@ TEST(PipelineScripts, Table2PartsWithMoreShardsThanScenesWriteWhatTheWholeRunWri
       EXPECT_EQ(test::readText(dir / "log").find("run  match"), std::string::npos) << test::readText(dir / "log");
     }
   }
-  // Three trainings (cvfh, color-cvfh, color-cvfh-views), two descriptors of the scene objects.
-  for (const auto& [part, groups] : {std::pair<const char*, int>{"describe-train", 3}, {"describe-scenes", 2}})
+  // Four trainings (cvfh, color-cvfh, color-cvfh-views, color-cvfh-matched), two descriptors of
+  // the scene objects.
+  for (const auto& [part, groups] : {std::pair<const char*, int>{"describe-train", 4}, {"describe-scenes", 2}})
     for (int t = 0; t < groups * shards; ++t)
       ASSERT_EQ(run("parts", std::string("PART=") + part + " SHARDS=7 TASK=" + std::to_string(t)), 0)
           << test::readText(dir / "log");
@@ -134,6 +139,8 @@ TEST(PipelineScripts, Table2PartsWithMoreShardsThanScenesWriteWhatTheWholeRunWri
     ++compared;
   }
   EXPECT_GT(compared, 30u);
+  EXPECT_NE(test::readText(dir / "whole" / "out" / "comparison" / "comparison.md").find("Color-CVFH + matched captures"),
+            std::string::npos);
 }
 
 // Issue 14's study (docs/scenes.md) on a tiny set: every row ends in the one comparison table.
