@@ -115,7 +115,11 @@ std::vector<std::vector<int>> splitStacks(const io::Cloud& cloud, const NormalIm
                                           std::vector<std::vector<int>> parts, const Eigen::Vector4f& support,
                                           std::size_t min_size) {
   constexpr float kBin = 0.005f;            // height histogram bin
-  constexpr float kMinCarrierHeight = 0.03f;  // the carrier's top is above the removed table band
+  // A carrier's top: above the removed table band (8 mm) and its noise, and at least a centimetre
+  // above the part's own bottom, the thinnest flat carrier of the issue (a DVD case is 1.4 cm, a
+  // book 1-4 cm); docs/segment.md, step 8, has the figures of other values.
+  constexpr float kMinCarrierHeight = 0.015f;
+  constexpr float kMinCarrierThickness = 0.01f;
   constexpr float kAbove = 0.02f;            // the carried object must rise this far above h
   const float up_cos = std::cos(15.0f * static_cast<float>(M_PI) / 180.0f);
   const Eigen::Vector3f n = support.head<3>();
@@ -133,7 +137,7 @@ std::vector<std::vector<int>> splitStacks(const io::Cloud& cloud, const NormalIm
       if (ni.valid(i) && ni.at(i).dot(n) > up_cos && height[k] > 0) ++hist[static_cast<std::size_t>(height[k] / kBin)];
     }
     // The part's own bottom: a carrier has some thickness above it (a piece cut from the top of
-    // a lower box is not a new carrier).
+    // a lower box is not a new carrier, the inside bottom of a bowl is not the top of its foot).
     std::vector<float> sorted = height;
     const std::size_t q = sorted.size() / 100;
     std::nth_element(sorted.begin(), sorted.begin() + q, sorted.end());
@@ -141,7 +145,7 @@ std::vector<std::vector<int>> splitStacks(const io::Cloud& cloud, const NormalIm
     float split = -1;
     for (std::size_t b = 0; b + 1 < hist.size(); ++b) {
       const float h = (b + 1) * kBin;  // upper edge of the bin
-      if (h < std::max(kMinCarrierHeight, base + 0.015f) || hist[b] + hist[b + 1] < static_cast<int>(min_size))
+      if (h < std::max(kMinCarrierHeight, base + kMinCarrierThickness) || hist[b] + hist[b + 1] < static_cast<int>(min_size))
         continue;
       // The whole up-facing patch, with its noise: extend over the bins that still hold a fair
       // share of it.

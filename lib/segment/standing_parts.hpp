@@ -30,9 +30,10 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
 // Splits an object carried by another that the crease test could not separate (faces flush, same
 // colour): if a sizeable patch of up-facing pixels (normal within 15 degrees of the support normal)
 // lies at a height h well inside the part, with enough points higher than h, the part is split into
-// what is at most h (plus noise) above the table and what is higher. h must be at least
-// `min_carrier_height` (a lower object, not the inside bottom of a bowl). Applied again to the
-// upper piece (a stack of three).
+// what is at most h (plus noise) above the table and what is higher. h must be at least 1.5 cm
+// above the table and 1 cm above the part's own bottom (a lower object, a book lying flat
+// included, but not the inside bottom of a bowl). Applied again to the upper piece (a stack of
+// three).
 std::vector<std::vector<int>> splitStacks(const io::Cloud& cloud, const NormalImage& normals,
                                           std::vector<std::vector<int>> parts, const Eigen::Vector4f& support,
                                           std::size_t min_size);

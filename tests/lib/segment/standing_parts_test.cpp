@@ -52,4 +52,71 @@ TEST(StandingParts, EquallyTallObjectsOfTwoColoursStayApart) {
   EXPECT_EQ(joined.size(), 2u);
 }
 
+// One part seen from the front on a 30-column grid, rows from the top: `wall_rows` of a wall facing
+// the camera rising from `wall_base` to `wall_top`, then `patch_rows` of an up-facing surface at
+// `patch_height`, then `front_rows` of the carrier's front face from 8 mm (the removed table band)
+// up to the patch. The normals are given, not estimated: splitStacks only reads heights and
+// which pixels face up.
+struct Carried {
+  Cloud cloud;
+  ccvfh::segment::NormalImage normals;
+  std::vector<std::vector<int>> parts{1};
+};
+
+Carried carried(float patch_height, float wall_base, float wall_top) {
+  constexpr int kCols = 30, kWallRows = 40, kPatchRows = 10, kFrontRows = 6;
+  constexpr int kRows = kWallRows + kPatchRows + kFrontRows;
+  Carried s;
+  s.cloud.width = kCols;
+  s.cloud.height = kRows;
+  s.cloud.resize(kCols * kRows);
+  s.normals.width = kCols;
+  s.normals.height = kRows;
+  s.normals.u1 = kCols - 1;
+  s.normals.v1 = kRows - 1;
+  for (int v = 0; v < kRows; ++v)
+    for (int u = 0; u < kCols; ++u) {
+      float height = patch_height;
+      Eigen::Vector3f normal(0, -1, 0);  // up: the support normal below
+      if (v < kWallRows) {
+        height = wall_top - (wall_top - wall_base) * static_cast<float>(v) / (kWallRows - 1);
+        normal = Eigen::Vector3f(0, 0, -1);
+      } else if (v >= kWallRows + kPatchRows) {
+        const float t = static_cast<float>(v - kWallRows - kPatchRows) / (kFrontRows - 1);
+        height = patch_height - (patch_height - 0.008f) * t;
+        normal = Eigen::Vector3f(0, 0, -1);
+      }
+      auto& p = s.cloud[v * kCols + u];
+      p.x = 0.005f * u;
+      p.y = -height;
+      p.z = 1.0f;
+      s.normals.normal.push_back(normal);
+      s.normals.valid_.push_back(1);
+      s.parts[0].push_back(v * kCols + u);
+    }
+  return s;
+}
+
+TEST(StandingParts, ABoxOnABookTwoCentimetresThickIsCutFromIt) {
+  // mOSD test59: a DVD box standing on a book lying flat, faces flush, both blue.
+  const Carried s = carried(0.02f, 0.02f, 0.16f);
+  const auto split = ccvfh::segment::splitStacks(s.cloud, s.normals, s.parts, kSupport, 100);
+  ASSERT_EQ(split.size(), 2u);
+  EXPECT_EQ(split[0].size() + split[1].size(), s.cloud.size());
+  // The book (its top and its front, the last 16 rows) is one piece; the box is the other, less
+  // the wall's lowest pixels that lie within the patch's noise (the cut is a bin edge above it).
+  const std::size_t box = split[0].front() < split[1].front() ? 0 : 1;
+  const int first_book_pixel = 40 * 30;
+  for (int i : split[box]) EXPECT_LT(i, first_book_pixel);
+  EXPECT_GE(split[box].size(), 36u * 30u);
+}
+
+TEST(StandingParts, AnUpFacingPatchHalfACentimetreAboveThePartsBottomIsNoCarrier) {
+  // The inside bottom of a bowl on its foot ring: 5 mm above the bowl's lowest points, with the
+  // walls rising above it. Cutting there would take the foot off the bowl.
+  const Carried s = carried(0.013f, 0.013f, 0.08f);
+  const auto split = ccvfh::segment::splitStacks(s.cloud, s.normals, s.parts, kSupport, 100);
+  EXPECT_EQ(split.size(), 1u);
+}
+
 }  // namespace standing_parts_test
