@@ -4,30 +4,17 @@
 #include <cmath>
 #include <map>
 
-
+#include "segment/part_colour.hpp"
 #include "segment/part_union.hpp"
 
 namespace ccvfh::segment {
 namespace {
 
 // Parts of one object are of one material: the inside and the outside of a bowl, a bottle and its
-// handle. Their mean chromaticity (r, g over r + g + b, summed over the part so that dark pixels
-// weigh little) differs by at most 0.031 on the mOSD bowls, while two objects that meet in the
-// image differ by 0.074 (mOSD learn6) to 0.63 (Washington table_1's mug and cap); 0.05 lies
-// between, and chromaticity does not move with the shading that darkens a bowl's inside.
+// handle. Their mean chromaticity (part_colour.hpp) differs by at most 0.031 on the mOSD bowls,
+// while two objects that meet in the image differ by 0.074 (mOSD learn6) to 0.63 (Washington
+// table_1's mug and cap); 0.05 lies between.
 constexpr float kSameMaterialChroma = 0.05f;
-
-Eigen::Vector2f meanChromaticity(const io::Cloud& cloud, const std::vector<int>& part) {
-  double r = 0, g = 0, b = 0;
-  for (int i : part) {
-    r += cloud[i].r;
-    g += cloud[i].g;
-    b += cloud[i].b;
-  }
-  const double sum = r + g + b;
-  if (sum <= 0) return Eigen::Vector2f(1.0f / 3, 1.0f / 3);  // black: no colour to tell apart
-  return Eigen::Vector2f(static_cast<float>(r / sum), static_cast<float>(g / sum));
-}
 
 }  // namespace
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "hand_made_frame.hpp"
+
 namespace standing_parts_test {
 using ccvfh::io::Cloud;
 
@@ -57,23 +59,12 @@ TEST(StandingParts, EquallyTallObjectsOfTwoColoursStayApart) {
 // `patch_height`, then `front_rows` of the carrier's front face from 8 mm (the removed table band)
 // up to the patch. The normals are given, not estimated: splitStacks only reads heights and
 // which pixels face up.
-struct Carried {
-  Cloud cloud;
-  ccvfh::segment::NormalImage normals;
-  std::vector<std::vector<int>> parts{1};
-};
+using Carried = ccvfh::segment::testing::HandMadeFrame;
 
 Carried carried(float patch_height, float wall_base, float wall_top) {
   constexpr int kCols = 30, kWallRows = 40, kPatchRows = 10, kFrontRows = 6;
   constexpr int kRows = kWallRows + kPatchRows + kFrontRows;
-  Carried s;
-  s.cloud.width = kCols;
-  s.cloud.height = kRows;
-  s.cloud.resize(kCols * kRows);
-  s.normals.width = kCols;
-  s.normals.height = kRows;
-  s.normals.u1 = kCols - 1;
-  s.normals.v1 = kRows - 1;
+  Carried s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 1);
   for (int v = 0; v < kRows; ++v)
     for (int u = 0; u < kCols; ++u) {
       float height = patch_height;
