@@ -1,5 +1,6 @@
 #include "io/cloud_io.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -143,6 +144,16 @@ PointData decodeData(const std::string& bytes, const PcdHeader& h, const fs::pat
     }
     out.base = out.owned.get();
   } else {  // ascii
+    // Every row holds each value as one character or more, each followed by a space or the newline:
+    // a header that promises more rows than the text can hold is a truncated file, told before the
+    // header's claim is allocated.
+    std::size_t values = 0;
+    for (const auto& f : h.fields) values += f.count;
+    const std::size_t most_rows = (available + 1) / std::max<std::size_t>(2 * values, 1);
+    if (n > most_rows)
+      throw InputError(path, "is truncated: the header promises " + std::to_string(n) + " points but its " +
+                                 std::to_string(available) + " bytes of text hold at most " +
+                                 std::to_string(most_rows), "re-export or re-download the file");
     out.owned.reset(new unsigned char[size > 0 ? size : 1]());
     out.base = out.owned.get();
     unsigned char* aos = out.owned.get();

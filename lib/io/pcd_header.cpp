@@ -1,6 +1,7 @@
 #include "io/pcd_header.hpp"
 
 #include <charconv>
+#include <limits>
 #include <sstream>
 
 #include "io/input_error.hpp"
@@ -26,6 +27,16 @@ std::uint64_t parseCount(const std::string& token, const std::string& file, cons
     throw InputError(file, std::string("PCD header has a bad ") + what + " value \"" + token + "\"",
                      "the file is not a valid PCD");
   return v;
+}
+
+// WIDTH and HEIGHT are 32-bit in the format (and in pcl::PointCloud); a larger value must not wrap
+// around to a plausible one (a fuzzed HEIGHT 66666666666666 became 184 million rows).
+std::uint32_t parseDimension(const std::string& token, const std::string& file, const char* what) {
+  const std::uint64_t v = parseCount(token, file, what);
+  if (v > std::numeric_limits<std::uint32_t>::max())
+    throw InputError(file, std::string("PCD header ") + what + " " + token + " is out of range",
+                     "the file is not a valid PCD");
+  return static_cast<std::uint32_t>(v);
 }
 
 }  // namespace
@@ -68,11 +79,11 @@ PcdHeader parsePcdHeader(std::string_view bytes, const std::string& file) {
       counts = rest;
     } else if (key == "WIDTH") {
       if (rest.size() != 1) throw InputError(file, "PCD header WIDTH needs one value", bad);
-      h.width = static_cast<std::uint32_t>(parseCount(rest[0], file, "WIDTH"));
+      h.width = parseDimension(rest[0], file, "WIDTH");
       have_width = true;
     } else if (key == "HEIGHT") {
       if (rest.size() != 1) throw InputError(file, "PCD header HEIGHT needs one value", bad);
-      h.height = static_cast<std::uint32_t>(parseCount(rest[0], file, "HEIGHT"));
+      h.height = parseDimension(rest[0], file, "HEIGHT");
       have_height = true;
     } else if (key == "VIEWPOINT") {
       // Ignored: every cloud here is already in the sensor frame.

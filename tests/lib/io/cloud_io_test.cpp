@@ -111,8 +111,36 @@ INSTANTIATE_TEST_SUITE_P(
         std::make_pair("points mismatch", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\nPOINTS 5\nDATA ascii\n"),
         std::make_pair("bad size", "FIELDS x y z\nSIZE 4 3 4\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nDATA ascii\n1 2 3\n"),
         std::make_pair("huge claim", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 4000000000\nHEIGHT 4000000000\nDATA binary\n"),
+        // Found by fuzz_pcd: 66666666666666 had wrapped to 184 million rows, then 3.7 GB were
+        // allocated for one row of text.
+        std::make_pair("height beyond 32 bits", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nHEIGHT 066666666666666\n"
+                                                 "DATA ascii\n1 2 3\n"),
+        std::make_pair("ascii claim beyond its text", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 100000000\nHEIGHT 1\n"
+                                                       "DATA ascii\n1 2 3\n"),
         std::make_pair("bad compressed", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\nDATA binary_compressed\n"
                                           "\x10\x00\x00\x00\x18\x00\x00\x00garbagegarbage!!")));
+
+// Both are told from the header and the file's size, before the header's claim is allocated.
+std::string errorOf(const std::string& text) {
+  ScratchDir dir;
+  writeText(dir / "claim.pcd", text);
+  try {
+    loadCloud(dir / "claim.pcd");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(CloudIo, AHeightBeyond32BitsIsOutOfRangeNotWrapped) {
+  const std::string e = errorOf("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nHEIGHT 066666666666666\nDATA ascii\n1 2 3\n");
+  EXPECT_NE(e.find("HEIGHT 066666666666666 is out of range"), std::string::npos) << e;
+}
+
+TEST(CloudIo, AsciiRowsBeyondWhatTheTextCanHoldAreTruncation) {
+  const std::string e = errorOf("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 100000000\nHEIGHT 1\nDATA ascii\n1 2 3\n");
+  EXPECT_NE(e.find("promises 100000000 points but its 6 bytes of text hold at most 1"), std::string::npos) << e;
+}
 
 TEST(CloudIo, MissingFileIsInputError) {
   EXPECT_THROW(loadCloud("/nonexistent/x.pcd"), InputError);
