@@ -82,11 +82,11 @@ std::vector<std::vector<int>> mergeOccludedParts(const io::Cloud& cloud, const N
   // 0.058 over Washington table_1; the two boxes joined on mOSD test57 and test58 differ by
   // 0.145-0.198. The threshold lies between (docs/segment.md, step 7).
   constexpr float kSameObjectChroma = 0.125f;
-  std::vector<Eigen::Vector2f> chroma(parts.size());
-  for (std::size_t k = 0; k < parts.size(); ++k) chroma[k] = meanChromaticity(cloud, parts[k]);
   UnionFind uf(parts.size());
-  for (const auto& [pair, count] : votes)
-    if (count >= kMinVotes && (chroma[pair.first] - chroma[pair.second]).norm() < kSameObjectChroma)
+  for (const auto& [pair, count] : votes)  // colours only for the few pairs with enough votes
+    if (count >= kMinVotes &&
+        (meanChromaticity(cloud, parts[pair.first]) - meanChromaticity(cloud, parts[pair.second])).norm() <
+            kSameObjectChroma)
       uf.unite(pair.first, pair.second);
   return joinParts(parts, uf);
 }
