@@ -29,13 +29,52 @@ std::vector<Eigen::Vector2f> fromRing(const Ring& r) {
   return out;
 }
 
+// The points that can be hull vertices: all but those strictly inside the polygon of the extreme
+// points in eight directions (Akl and Toussaint, "A fast convex hull algorithm", Information
+// Processing Letters 7(5), 1978). That polygon's vertices are input points, so whatever lies
+// strictly inside it lies strictly inside the hull, and the hull of the rest is the same hull.
+// A table's outline is traced through thousands of points, of which a few dozen are left to sort.
+bg::model::multi_point<Point> hullCandidates(const std::vector<Eigen::Vector2f>& points) {
+  bg::model::multi_point<Point> mp;
+  constexpr double dir[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};  // CCW
+  std::size_t extreme[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  for (std::size_t k = 1; k < points.size(); ++k)
+    for (int d = 0; d < 8; ++d) {
+      const auto along = [&](std::size_t i) { return dir[d][0] * points[i].x() + dir[d][1] * points[i].y(); };
+      if (along(k) > along(extreme[d])) extreme[d] = k;
+    }
+  std::vector<Eigen::Vector2d> poly;  // the extremes in angular order: a convex polygon, CCW
+  for (std::size_t e : extreme) {
+    const Eigen::Vector2d p = points[e].cast<double>();
+    if (poly.empty() || p != poly.back()) poly.push_back(p);
+  }
+  while (poly.size() > 1 && poly.back() == poly.front()) poly.pop_back();
+  // Points within this distance of the polygon's boundary are kept: rounding must never drop one
+  // that lies on it.
+  constexpr double kKeep = 1e-7;
+  std::vector<Eigen::Vector2d> edge(poly.size());
+  std::vector<double> keep_within(poly.size());
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    edge[k] = poly[(k + 1) % poly.size()] - poly[k];
+    keep_within[k] = kKeep * edge[k].norm();
+  }
+  for (const auto& q : points) {
+    const Eigen::Vector2d p = q.cast<double>();
+    bool inside = poly.size() >= 3;
+    for (std::size_t k = 0; k < poly.size() && inside; ++k) {
+      const Eigen::Vector2d r = p - poly[k];
+      inside = edge[k].x() * r.y() - edge[k].y() * r.x() > keep_within[k];
+    }
+    if (!inside) mp.emplace_back(p.x(), p.y());
+  }
+  return mp;
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector2f> convexHull(const std::vector<Eigen::Vector2f>& points) {
   if (points.empty()) return {};  // Boost.Geometry throws empty_input_exception on none
-  bg::model::multi_point<Point> mp;
-  mp.reserve(points.size());
-  for (const auto& p : points) mp.emplace_back(p.x(), p.y());
+  const bg::model::multi_point<Point> mp = hullCandidates(points);
   Ring hull;
   bg::convex_hull(mp, hull);
   std::vector<Eigen::Vector2f> out = fromRing(hull);

@@ -32,30 +32,32 @@ std::vector<std::vector<int>> mergeOccludedParts(const io::Cloud& cloud, const N
       const int b = owner[i];
       if (b < 0) continue;
       const bool continues = pos > 0 && owner[line[pos - 1]] == b;
-      if (!continues) {
-        const auto& pb = cloud[i];
-        for (auto it = open.rbegin(); it != open.rend(); ++it) {
-          const int a = it->first;
-          if (a == b) break;
-          const auto& pa = cloud[line[it->second]];
-          const float front = std::min(pa.z, pb.z) - std::max(0.01f, 3.0f * io::kinectAxialSigma(pa.z));
-          bool occluded = true, any_front = false;
-          for (int g = it->second + 1; g < pos && occluded; ++g) {
-            const auto& pg = cloud[line[g]];
-            if (!io::finitePoint(pg)) continue;
-            if (pg.z < front) any_front = true;
-            else occluded = false;
-          }
-          if (!occluded) break;  // something at the same depth or behind separates them
-          if (!any_front) continue;
-          const int ia = line[it->second];
-          if (!ni.valid(ia) || !ni.valid(i)) continue;
-          const Eigen::Vector3f chord = pb.getVector3fMap() - pa.getVector3fMap();
-          const float len = chord.norm();
-          const float slack = max_sin * len + 3.0f * io::kinectAxialSigma(pa.z);
-          if (std::abs(ni.at(ia).dot(chord)) < slack && std::abs(ni.at(i).dot(chord)) < slack)
-            ++votes[{std::min(a, b), std::max(a, b)}];
+      if (continues) {  // the previous pixel moved b's entry to the back
+        open.back().second = pos;
+        continue;
+      }
+      const auto& pb = cloud[i];
+      for (auto it = open.rbegin(); it != open.rend(); ++it) {
+        const int a = it->first;
+        if (a == b) break;
+        const auto& pa = cloud[line[it->second]];
+        const float front = std::min(pa.z, pb.z) - std::max(0.01f, 3.0f * io::kinectAxialSigma(pa.z));
+        bool occluded = true, any_front = false;
+        for (int g = it->second + 1; g < pos && occluded; ++g) {
+          const auto& pg = cloud[line[g]];
+          if (!io::finitePoint(pg)) continue;
+          if (pg.z < front) any_front = true;
+          else occluded = false;
         }
+        if (!occluded) break;  // something at the same depth or behind separates them
+        if (!any_front) continue;
+        const int ia = line[it->second];
+        if (!ni.valid(ia) || !ni.valid(i)) continue;
+        const Eigen::Vector3f chord = pb.getVector3fMap() - pa.getVector3fMap();
+        const float len = chord.norm();
+        const float slack = max_sin * len + 3.0f * io::kinectAxialSigma(pa.z);
+        if (std::abs(ni.at(ia).dot(chord)) < slack && std::abs(ni.at(i).dot(chord)) < slack)
+          ++votes[{std::min(a, b), std::max(a, b)}];
       }
       // Track this part's latest pixel.
       auto found = std::find_if(open.begin(), open.end(), [&](const auto& e) { return e.first == b; });

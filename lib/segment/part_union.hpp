@@ -31,7 +31,8 @@ inline std::vector<std::vector<int>> joinParts(const std::vector<std::vector<int
   std::vector<std::vector<int>> out;
   for (auto& m : merged)
     if (!m.empty()) {
-      std::sort(m.begin(), m.end());
+      // Most parts join nothing and arrive sorted; sorting them anyway was a tenth of the frame.
+      if (!std::is_sorted(m.begin(), m.end())) std::sort(m.begin(), m.end());
       out.push_back(std::move(m));
     }
   std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.front() < y.front(); });

@@ -8,56 +8,88 @@
 namespace ccvfh::segment {
 namespace {
 
-// Summed-area table of x, y, z and count over the finite points of a window of the frame,
-// coordinates relative to the window's first point so that double sums stay exact enough.
-struct Integral {
-  int u0 = 0, v0 = 0, w = 0, h = 0;
-  std::vector<Eigen::Vector4d> s;  // (w+1) x (h+1)
-  Eigen::Vector4d rect(int a0, int b0, int a1, int b1) const {  // inclusive frame pixels, clamped
-    a0 = std::max(a0 - u0, 0); b0 = std::max(b0 - v0, 0);
-    a1 = std::min(a1 - u0, w - 1); b1 = std::min(b1 - v0, h - 1);
-    if (a0 > a1 || b0 > b1) return Eigen::Vector4d::Zero();
-    const int W = w + 1;
-    return s[(b1 + 1) * W + (a1 + 1)] - s[b0 * W + (a1 + 1)] - s[(b1 + 1) * W + a0] + s[b0 * W + a0];
+// Summed-area table of x, y, z and count over the finite points of a window of the frame, in
+// doubles. Only the last `kept` table rows are held, in a ring: the normals of frame row v read
+// table rows v-r to v+r+1, and a whole table, as large as the frame in doubles (10 MB), cost more
+// in memory traffic than the normals' arithmetic. The sums are the same either way.
+class RollingIntegral {
+ public:
+  RollingIntegral(const io::Cloud& cloud, int u0, int v0, int u1, int v1, int kept)
+      : cloud_(cloud), u0_(u0), v0_(v0), w_(u1 - u0 + 1), h_(v1 - v0 + 1), kept_(kept),
+        s_(static_cast<std::size_t>(w_ + 1) * kept) {
+    std::fill(s_.begin(), s_.begin() + (w_ + 1), Eigen::Vector4d::Zero());  // table row 0
   }
+
+  // Table rows up to `b` (0..h; row b sums frame rows v0..v0+b-1) become readable, and rows
+  // `kept` or more below it are forgotten.
+  void advanceTo(int b) {
+    b = std::min(b, h_);
+    const int fw = static_cast<int>(cloud_.width);
+    for (; done_ < b; ++done_) {
+      const Eigen::Vector4d* above = row(done_);
+      Eigen::Vector4d* out = &s_[static_cast<std::size_t>((done_ + 1) % kept_) * (w_ + 1)];
+      out[0] = Eigen::Vector4d::Zero();
+      Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+      const pcl::PointXYZRGB* p = &cloud_[(v0_ + done_) * fw + u0_];
+      for (int u = 0; u < w_; ++u) {
+        if (io::finitePoint(p[u])) sum += Eigen::Vector4d(p[u].x, p[u].y, p[u].z, 1.0);
+        out[u + 1] = above[u + 1] + sum;
+      }
+    }
+  }
+
+  Eigen::Vector4d rect(int a0, int b0, int a1, int b1) const {  // inclusive frame pixels, clamped
+    a0 = std::max(a0 - u0_, 0); b0 = std::max(b0 - v0_, 0);
+    a1 = std::min(a1 - u0_, w_ - 1); b1 = std::min(b1 - v0_, h_ - 1);
+    if (a0 > a1 || b0 > b1) return Eigen::Vector4d::Zero();
+    const Eigen::Vector4d* top = row(b0);
+    const Eigen::Vector4d* bottom = row(b1 + 1);
+    return bottom[a1 + 1] - top[a1 + 1] - bottom[a0] + top[a0];
+  }
+
+ private:
+  const Eigen::Vector4d* row(int b) const { return &s_[static_cast<std::size_t>(b % kept_) * (w_ + 1)]; }
+
+  const io::Cloud& cloud_;
+  int u0_, v0_, w_, h_, kept_;
+  int done_ = 0;  // table rows 0..done_ are computed
+  std::vector<Eigen::Vector4d> s_;
 };
 
-Integral integrate(const io::Cloud& cloud, int u0, int v0, int u1, int v1) {
-  Integral in;
-  in.u0 = u0; in.v0 = v0;
-  in.w = u1 - u0 + 1;
-  in.h = v1 - v0 + 1;
-  const int W = in.w + 1, fw = static_cast<int>(cloud.width);
-  in.s.assign(static_cast<std::size_t>(W) * (in.h + 1), Eigen::Vector4d::Zero());
-  for (int v = 0; v < in.h; ++v) {
-    Eigen::Vector4d row = Eigen::Vector4d::Zero();
-    for (int u = 0; u < in.w; ++u) {
-      const auto& p = cloud[(v + v0) * fw + (u + u0)];
-      if (io::finitePoint(p)) row += Eigen::Vector4d(p.x, p.y, p.z, 1.0);
-      in.s[(v + 1) * W + (u + 1)] = in.s[v * W + (u + 1)] + row;
+// Pixels of the window [u0, u1] x [v0, v1] with a wanted pixel at most `margin` away in their row
+// or column, window-row-major. The removed table is most of a frame, and no caller asks for a
+// normal farther from a kept pixel than that. Every wanted pixel lies in the window, at least
+// `margin` from its edges unless the frame ends there. Columns are swept row by row, all at once:
+// one column at a time touches a new cache line at every pixel.
+std::vector<char> nearWanted(const std::vector<char>& wanted, int w, int u0, int v0, int u1, int v1, int margin) {
+  const int ww = u1 - u0 + 1, wh = v1 - v0 + 1;
+  std::vector<char> near(static_cast<std::size_t>(ww) * wh, 0);
+  auto in = [&](int u, int v) { return wanted[static_cast<std::size_t>(v + v0) * w + (u + u0)] != 0; };
+  for (int v = 0; v < wh; ++v) {
+    char* out = &near[static_cast<std::size_t>(v) * ww];
+    int last = -margin - 1;  // column of the latest wanted pixel seen in this row
+    for (int u = 0; u < ww; ++u) {
+      last = in(u, v) ? u : last;
+      out[u] |= u - last <= margin;
+    }
+    last = ww + margin;
+    for (int u = ww - 1; u >= 0; --u) {
+      last = in(u, v) ? u : last;
+      out[u] |= last - u <= margin;
     }
   }
-  return in;
-}
-
-// Pixels with a wanted pixel at most `margin` away in their row or column. The removed table is
-// most of a frame, and no caller asks for a normal farther from a kept pixel than that.
-std::vector<char> nearWanted(const std::vector<char>& wanted, int w, int h, int margin) {
-  std::vector<char> near(wanted.size(), 0);
-  auto sweep = [&](int start, int step, int count) {
-    int last = -margin - 1;  // position of the latest wanted pixel seen
-    for (int k = 0; k < count; ++k) {
-      if (wanted[start + k * step]) last = k;
-      if (k - last <= margin) near[start + k * step] = 1;
+  std::vector<int> last(static_cast<std::size_t>(ww), -margin - 1);  // latest wanted row per column
+  for (int v = 0; v < wh; ++v)
+    for (int u = 0; u < ww; ++u) {
+      last[u] = in(u, v) ? v : last[u];
+      near[static_cast<std::size_t>(v) * ww + u] |= v - last[u] <= margin;
     }
-    last = count + margin;
-    for (int k = count - 1; k >= 0; --k) {
-      if (wanted[start + k * step]) last = k;
-      if (last - k <= margin) near[start + k * step] = 1;
+  std::fill(last.begin(), last.end(), wh + margin);
+  for (int v = wh - 1; v >= 0; --v)
+    for (int u = 0; u < ww; ++u) {
+      last[u] = in(u, v) ? v : last[u];
+      near[static_cast<std::size_t>(v) * ww + u] |= last[u] - v <= margin;
     }
-  };
-  for (int v = 0; v < h; ++v) sweep(v * w, 1, w);
-  for (int u = 0; u < w; ++u) sweep(u, w, h);
   return near;
 }
 
@@ -69,12 +101,15 @@ NormalImage computeNormals(const io::Cloud& cloud, int r, const std::vector<char
   ni.height = static_cast<int>(cloud.height);
   const int w = ni.width, h = ni.height;
   int bu0 = w, bv0 = h, bu1 = -1, bv1 = -1;
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u)
-      if (wanted[v * w + u]) {
-        bu0 = std::min(bu0, u); bu1 = std::max(bu1, u);
-        bv0 = std::min(bv0, v); bv1 = std::max(bv1, v);
-      }
+  for (int v = 0; v < h; ++v) {  // each row's first and last wanted pixel, not every pixel
+    const char* row = wanted.data() + static_cast<std::size_t>(v) * w;
+    int first = 0, last = w - 1;
+    while (first < w && !row[first]) ++first;
+    if (first == w) continue;
+    while (!row[last]) --last;
+    bu0 = std::min(bu0, first); bu1 = std::max(bu1, last);
+    bv0 = std::min(bv0, v); bv1 = v;
+  }
   if (bu1 < 0) return ni;
   ni.u0 = std::max(0, bu0 - margin); ni.v0 = std::max(0, bv0 - margin);
   ni.u1 = std::min(w - 1, bu1 + margin); ni.v1 = std::min(h - 1, bv1 + margin);
@@ -82,12 +117,14 @@ NormalImage computeNormals(const io::Cloud& cloud, int r, const std::vector<char
   ni.normal.assign(static_cast<std::size_t>(ww) * wh, Eigen::Vector3f::Zero());
   ni.valid_.assign(static_cast<std::size_t>(ww) * wh, 0);
   // The sums need the window's own neighbours too.
-  const Integral in = integrate(cloud, std::max(0, ni.u0 - r), std::max(0, ni.v0 - r), std::min(w - 1, ni.u1 + r),
-                                std::min(h - 1, ni.v1 + r));
-  const std::vector<char> near = nearWanted(wanted, w, h, margin);
+  const int iv0 = std::max(0, ni.v0 - r);
+  RollingIntegral in(cloud, std::max(0, ni.u0 - r), iv0, std::min(w - 1, ni.u1 + r), std::min(h - 1, ni.v1 + r),
+                     2 * r + 3);
+  const std::vector<char> near = nearWanted(wanted, w, ni.u0, ni.v0, ni.u1, ni.v1, margin);
   for (int v = ni.v0; v <= ni.v1; ++v) {
+    in.advanceTo(v + r - iv0 + 1);  // the lowest table row this frame row reads
     for (int u = ni.u0; u <= ni.u1; ++u) {
-      if (!near[v * w + u]) continue;
+      if (!near[static_cast<std::size_t>(v - ni.v0) * ww + (u - ni.u0)]) continue;
       const auto& p = cloud[v * w + u];
       if (!io::finitePoint(p)) continue;
       const Eigen::Vector3d c(p.x, p.y, p.z);

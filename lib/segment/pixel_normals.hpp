@@ -25,6 +25,12 @@ struct NormalImage {
   const Eigen::Vector3f& at(int i) const {
     return normal[(i / width - v0) * (u1 - u0 + 1) + (i % width - u0)];
   }
+  // The same by column and row: the pixel-link tests ask several times per pixel, and the index
+  // form's division and remainder cost more than the test.
+  bool valid(int u, int v) const {
+    return u >= u0 && u <= u1 && v >= v0 && v <= v1 && valid_[(v - v0) * (u1 - u0 + 1) + (u - u0)];
+  }
+  const Eigen::Vector3f& at(int u, int v) const { return normal[(v - v0) * (u1 - u0 + 1) + (u - u0)]; }
 };
 
 // Normals from the average 3D gradient: the difference of the mean positions in the pixel windows

@@ -28,10 +28,6 @@ bool inBand(const Eigen::Vector4f& c, const Eigen::Vector3f& p, const PlaneFitOp
 
 }  // namespace
 
-float planeBand(const PlaneFitOptions& opt, float z) {
-  return std::max(opt.distance, opt.noise_sigmas * io::kinectAxialSigma(z));
-}
-
 std::optional<Eigen::Vector4f> leastSquaresPlane(const io::Cloud& cloud, const std::vector<int>& indices) {
   if (indices.size() < 3) return std::nullopt;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();

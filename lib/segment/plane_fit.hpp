@@ -2,6 +2,7 @@
 // Fast support-plane fit for the organised path: RANSAC on a pixel-grid subsample, then
 // least-squares refinement on the inliers. The tutorial pipeline scores every hypothesis on every
 // point; on a 640x480 frame a 1/16 subsample finds the same dominant plane in a fraction of the time.
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -9,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "io/cloud_io.hpp"
+#include "io/kinect_noise.hpp"
 
 namespace ccvfh::segment {
 
@@ -20,8 +22,10 @@ struct PlaneFitOptions {
   std::uint64_t seed = 0;
 };
 
-// Inlier band half-width at depth z.
-float planeBand(const PlaneFitOptions& opt, float z);
+// Inlier band half-width at depth z. Inline: the support's removal asks for it at every pixel.
+inline float planeBand(const PlaneFitOptions& opt, float z) {
+  return std::max(opt.distance, opt.noise_sigmas * io::kinectAxialSigma(z));
+}
 
 // Fits a plane to cloud[candidates]. Coefficients (a, b, c, d) with a unit normal oriented
 // towards the camera (d > 0). `inliers` receives the candidate indices inside the band. Returns

@@ -20,10 +20,11 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
   const int w = ni.width, h = ni.height;
   const float kFacesUpCos = std::cos(15.0f * static_cast<float>(M_PI) / 180.0f);
   UnionFind uf(cloud.size());
-  auto concave = [&](int a, int b) {
-    if (!ni.valid(a) || !ni.valid(b)) return false;
-    const Eigen::Vector3f& na = ni.at(a);
-    const Eigen::Vector3f& nb = ni.at(b);
+  auto concave = [&](int ua, int va, int ub, int vb) {
+    if (!ni.valid(ua, va) || !ni.valid(ub, vb)) return false;
+    const Eigen::Vector3f& na = ni.at(ua, va);
+    const Eigen::Vector3f& nb = ni.at(ub, vb);
+    const int a = va * w + ua, b = vb * w + ub;
     if (na.dot(nb) >= opt.concave_cos) return false;
     if (std::max(na.dot(opt.support_normal), nb.dot(opt.support_normal)) < kFacesUpCos) return false;
     const Eigen::Vector3f d = cloud[a].getVector3fMap() - cloud[b].getVector3fMap();
@@ -38,13 +39,11 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
       const Eigen::Vector3f p = cloud[i].getVector3fMap();
       const float tol = linkTolerance(opt, p.z());
       if (u + 1 < w && keep[i + 1] && (cloud[i + 1].getVector3fMap() - p).norm() < tol) {
-        const int a = v * w + std::max(0, u - opt.offset), b = v * w + std::min(w - 1, u + 1 + opt.offset);
-        if (!concave(a, b)) uf.unite(i, i + 1);
+        if (!concave(std::max(0, u - opt.offset), v, std::min(w - 1, u + 1 + opt.offset), v)) uf.unite(i, i + 1);
         else if (creases) creases->emplace_back(i, i + 1);
       }
       if (v + 1 < h && keep[i + w] && (cloud[i + w].getVector3fMap() - p).norm() < tol) {
-        const int a = std::max(0, v - opt.offset) * w + u, b = std::min(h - 1, v + 1 + opt.offset) * w + u;
-        if (!concave(a, b)) uf.unite(i, i + w);
+        if (!concave(u, std::max(0, v - opt.offset), u, std::min(h - 1, v + 1 + opt.offset))) uf.unite(i, i + w);
         else if (creases) creases->emplace_back(i, i + w);
       }
       // Across a run of pixels without depth to the next point of the row (column), when that

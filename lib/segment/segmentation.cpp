@@ -95,7 +95,8 @@ void computeObjectGeometry(const io::Cloud& cloud, SegmentedObject& o) {
 }
 
 void finaliseObjects(const io::Cloud& cloud, std::vector<std::vector<int>> clusters, Segmentation& seg) {
-  for (auto& c : clusters) std::sort(c.begin(), c.end());
+  for (auto& c : clusters)
+    if (!std::is_sorted(c.begin(), c.end())) std::sort(c.begin(), c.end());
   std::sort(clusters.begin(), clusters.end(), [](const std::vector<int>& a, const std::vector<int>& b) {
     if (a.size() != b.size()) return a.size() > b.size();
     return a.front() < b.front();

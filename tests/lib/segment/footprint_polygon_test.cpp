@@ -1,6 +1,7 @@
 #include "segment/footprint_polygon.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -34,6 +35,34 @@ TEST(FootprintPolygon, HullKeepsTheCornersCounterClockwiseWithoutRepeatingTheFir
   const auto line = convexHull({{1, 1}, {0, 0}, {2, 2}});  // collinear: no polygon, its two ends
   ASSERT_EQ(line.size(), 2u);
   EXPECT_TRUE(hasVertex(line, V(0, 0)) && hasVertex(line, V(2, 2)));
+}
+
+// The hull drops points inside the polygon of its extreme points before sorting (Akl-Toussaint):
+// it must still return every vertex, in the order the outline alone gives.
+TEST(FootprintPolygon, HullOfThousandsOfPointsIsTheHullOfTheirOutline) {
+  std::vector<V> outline;
+  for (int k = 0; k < 72; ++k) {  // 5 degree steps: no vertex is one of the eight extremes' polygon only
+    const float a = static_cast<float>(k) * 5.0f * 3.14159265f / 180.0f;
+    outline.emplace_back(2.0f + std::cos(a), -1.0f + 0.5f * std::sin(a));
+  }
+  std::vector<V> all = outline;
+  for (int k = 0; k < 5000; ++k) {  // a golden-angle spiral strictly inside
+    const float r = 0.99f * std::sqrt((k + 0.5f) / 5000.0f), a = 2.39996323f * static_cast<float>(k);
+    all.emplace_back(2.0f + r * std::cos(a), -1.0f + 0.5f * r * std::sin(a));
+  }
+  std::rotate(all.begin(), all.begin() + 2500, all.end());  // the outline in the middle of the input
+  const auto expected = convexHull(outline);
+  const auto hull = convexHull(all);
+  ASSERT_EQ(expected.size(), 72u);
+  ASSERT_EQ(hull.size(), expected.size());
+  for (std::size_t k = 0; k < hull.size(); ++k) EXPECT_EQ(hull[k], expected[k]) << "vertex " << k;
+  // Ties among the extremes (a square's sides full of points) leave its four corners.
+  std::vector<V> square;
+  for (int i = 0; i <= 40; ++i)
+    for (int j = 0; j <= 40; ++j) square.emplace_back(0.025f * i, 0.025f * j);
+  const auto four = convexHull(square);
+  ASSERT_EQ(four.size(), 4u);
+  for (const V& c : {V(0, 0), V(1, 0), V(1, 1), V(0, 1)}) EXPECT_TRUE(hasVertex(four, c));
 }
 
 TEST(FootprintPolygon, SimplifyDropsOnlyVerticesWithinTheTolerance) {
