@@ -16,42 +16,47 @@ std::vector<std::vector<int>> mergeOccludedParts(const io::Cloud& cloud, const N
                                                  const LinkOptions& opt) {
   (void)opt;
   const int w = ni.width, h = ni.height;
-  std::vector<int> owner(cloud.size(), -1);
+  // Each part's pixels by row (owner) and by column (owner_t): a column scan through the row-major
+  // table touches a new cache line at every pixel, and that was most of this step.
+  std::vector<int> owner(cloud.size(), -1), owner_t(cloud.size(), -1);
   for (std::size_t k = 0; k < parts.size(); ++k)
-    for (int i : parts[k]) owner[i] = static_cast<int>(k);
+    for (int i : parts[k]) {
+      owner[i] = static_cast<int>(k);
+      owner_t[static_cast<std::size_t>(i % w) * h + i / w] = static_cast<int>(k);
+    }
   const float max_sin = std::sin(20.0f * static_cast<float>(M_PI) / 180.0f);
   std::map<std::pair<int, int>, int> votes;
 
-  // One scanline (a row or a column) as a list of pixel indices.
-  std::vector<int> line;
-  auto scan = [&]() {
-    // Last pixel position (in `line`) of each part seen so far on this line, most recent last.
+  // One scanline, a row or a column: `own[pos]` is the part of pixel start + pos * step.
+  auto scan = [&](const int* own, int count, int start, int step) {
+    auto pixel = [&](int pos) { return start + pos * step; };
+    // Last pixel position (on the line) of each part seen so far on this line, most recent last.
     std::vector<std::pair<int, int>> open;  // (part, position)
-    for (int pos = 0; pos < static_cast<int>(line.size()); ++pos) {
-      const int i = line[pos];
-      const int b = owner[i];
+    for (int pos = 0; pos < count; ++pos) {
+      const int b = own[pos];
       if (b < 0) continue;
-      const bool continues = pos > 0 && owner[line[pos - 1]] == b;
+      const bool continues = pos > 0 && own[pos - 1] == b;
       if (continues) {  // the previous pixel moved b's entry to the back
         open.back().second = pos;
         continue;
       }
+      const int i = pixel(pos);
       const auto& pb = cloud[i];
       for (auto it = open.rbegin(); it != open.rend(); ++it) {
         const int a = it->first;
         if (a == b) break;
-        const auto& pa = cloud[line[it->second]];
+        const auto& pa = cloud[pixel(it->second)];
         const float front = std::min(pa.z, pb.z) - std::max(0.01f, 3.0f * io::kinectAxialSigma(pa.z));
         bool occluded = true, any_front = false;
         for (int g = it->second + 1; g < pos && occluded; ++g) {
-          const auto& pg = cloud[line[g]];
+          const auto& pg = cloud[pixel(g)];
           if (!io::finitePoint(pg)) continue;
           if (pg.z < front) any_front = true;
           else occluded = false;
         }
         if (!occluded) break;  // something at the same depth or behind separates them
         if (!any_front) continue;
-        const int ia = line[it->second];
+        const int ia = pixel(it->second);
         if (!ni.valid(ia) || !ni.valid(i)) continue;
         const Eigen::Vector3f chord = pb.getVector3fMap() - pa.getVector3fMap();
         const float len = chord.norm();
@@ -65,16 +70,8 @@ std::vector<std::vector<int>> mergeOccludedParts(const io::Cloud& cloud, const N
       open.emplace_back(b, pos);
     }
   };
-  for (int v = 0; v < h; ++v) {
-    line.clear();
-    for (int u = 0; u < w; ++u) line.push_back(v * w + u);
-    scan();
-  }
-  for (int u = 0; u < w; ++u) {
-    line.clear();
-    for (int v = 0; v < h; ++v) line.push_back(v * w + u);
-    scan();
-  }
+  for (int v = 0; v < h; ++v) scan(&owner[static_cast<std::size_t>(v) * w], w, v * w, 1);
+  for (int u = 0; u < w; ++u) scan(&owner_t[static_cast<std::size_t>(u) * h], h, u, w);
 
   constexpr int kMinVotes = 5;  // scanlines; one or two can be chance alignments
   // Two boxes side by side behind a nearer object look like one box cut by it: the chord test

@@ -53,12 +53,13 @@ std::optional<Eigen::Vector4f> fitPlane(const io::Cloud& cloud, const std::vecto
   std::shuffle(scoring.begin(), scoring.end(), rng);
   const std::size_t score_n = std::min<std::size_t>(scoring.size(), 3000);
   scoring.resize(score_n);
-  // The scoring points' positions and bands, gathered once: every hypothesis tests the same 3000.
-  std::vector<Eigen::Vector3f> score_pos(score_n);
-  std::vector<float> score_band(score_n);
+  // The scoring points' coordinates and bands, gathered once, one array per coordinate: every
+  // hypothesis tests the same 3000, and the compiler vectorises the test over such arrays.
+  std::vector<float> sx(score_n), sy(score_n), sz(score_n), score_band(score_n);
   for (std::size_t k = 0; k < score_n; ++k) {
-    score_pos[k] = pos(cloud, scoring[k]);
-    score_band[k] = planeBand(opt, score_pos[k].z());
+    const Eigen::Vector3f p = pos(cloud, scoring[k]);
+    sx[k] = p.x(); sy[k] = p.y(); sz[k] = p.z();
+    score_band[k] = planeBand(opt, p.z());
   }
   std::uniform_int_distribution<std::size_t> pick(0, candidates.size() - 1);
 
@@ -72,9 +73,12 @@ std::optional<Eigen::Vector4f> fitPlane(const io::Cloud& cloud, const std::vecto
     const float len = n.norm();
     if (!(len > 1e-9f)) continue;  // degenerate (collinear or repeated) sample
     const Eigen::Vector4f h = orientTowardsCamera(n / len, a);
-    std::size_t score = 0;
+    // Summed as Eigen's dot() sums three terms, so that the counts are those of h.head<3>().dot(p).
+    const float h0 = h[0], h1 = h[1], h2 = h[2], h3 = h[3];
+    int score_in = 0;
     for (std::size_t k = 0; k < score_n; ++k)
-      score += std::abs(h.head<3>().dot(score_pos[k]) + h[3]) <= score_band[k];
+      score_in += std::abs((h0 * sx[k] + (h1 * sy[k] + h2 * sz[k])) + h3) <= score_band[k];
+    const std::size_t score = static_cast<std::size_t>(score_in);
     if (score > best_score) { best_score = score; best = h; }
   }
   if (best_score < 3) return std::nullopt;

@@ -77,9 +77,10 @@ Segmentation segmentRansacEuclidean(const io::Cloud& cloud, const SegmentOptions
     seg.support = seg.planes.front();
     // Keep only what lies above the support plane (towards the camera).
     const Eigen::Vector4f c = seg.support->coefficients;
+    const float min_height = opt.minHeight("ransac-euclidean");
     pcl::Indices above;
     for (int i : remaining)
-      if (c.head<3>().dot(cloud[i].getVector3fMap()) + c[3] > opt.minHeight("ransac-euclidean")) above.push_back(i);
+      if (c.head<3>().dot(cloud[i].getVector3fMap()) + c[3] > min_height) above.push_back(i);
     remaining.swap(above);
   }
   if (remaining.empty()) return seg;

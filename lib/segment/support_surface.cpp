@@ -134,16 +134,17 @@ std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptio
     const bool support = !wall && planes.empty();
     // Full-resolution inliers of the refined plane are removed.
     std::size_t inliers = 0;
+    const Eigen::Vector4f pc = *plane;
+    const bool trace = support && !support_inlier.empty();
     for (std::size_t i = 0; i < n; ++i) {
       if (!keep[i]) continue;
-      const float dist = std::abs(heightAbove(*plane, cloud[i])), band = planeBand(po, cloud[i].z);
+      const float dist = std::abs(heightAbove(pc, cloud[i])), band = planeBand(po, cloud[i].z);
       // The outline is traced in a wider band: a table's own residuals are speckled at the
       // removal band's edge, and its outline must not fall apart with them.
-      if (support && !support_inlier.empty()) support_inlier[i] = dist <= std::max(kOutlineBand, band);
-      if (dist <= band) {
-        keep[i] = 0;
-        ++inliers;
-      }
+      if (trace) support_inlier[i] = dist <= std::max(kOutlineBand, band);
+      const bool in = dist <= band;
+      keep[i] = !in;
+      inliers += in;
     }
     if (inliers < static_cast<std::size_t>(opt.min_plane_inliers)) break;
     (wall ? walls : planes).push_back({*plane, inliers});
@@ -156,8 +157,9 @@ std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptio
   }
   if (!planes.empty()) {
     const Eigen::Vector4f c = planes.front().coefficients;
+    const float min_height = opt.minHeight("organized");  // a string compare: not once per pixel
     for (std::size_t i = 0; i < n; ++i)
-      if (keep[i] && heightAbove(c, cloud[i]) <= opt.minHeight("organized")) keep[i] = 0;
+      if (keep[i] && heightAbove(c, cloud[i]) <= min_height) keep[i] = 0;
     if (outline && opt.within_support) {
       outline->e1 = c.head<3>().unitOrthogonal();
       outline->e2 = c.head<3>().cross(outline->e1);
