@@ -12,10 +12,11 @@ Segmentation segmentRansacEuclidean(const io::Cloud& cloud, const SegmentOptions
 Segmentation segmentOrganized(const io::Cloud& cloud, const SegmentOptions& opt);
 
 // True when p is finite and inside the ROI box.
+// Without short-circuits: it runs on every pixel, and a frame's holes make branches unpredictable.
 inline bool inRoi(const pcl::PointXYZRGB& p, const SegmentOptions& opt) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && p.x >= opt.roi_min[0] &&
-         p.x <= opt.roi_max[0] && p.y >= opt.roi_min[1] && p.y <= opt.roi_max[1] &&
-         p.z >= opt.roi_min[2] && p.z <= opt.roi_max[2];
+  return std::isfinite(p.x) & std::isfinite(p.y) & std::isfinite(p.z) & (p.x >= opt.roi_min[0]) &
+         (p.x <= opt.roi_max[0]) & (p.y >= opt.roi_min[1]) & (p.y <= opt.roi_max[1]) &
+         (p.z >= opt.roi_min[2]) & (p.z <= opt.roi_max[2]);
 }
 
 }  // namespace ccvfh::segment

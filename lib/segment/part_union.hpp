@@ -31,7 +31,7 @@ inline std::vector<std::vector<int>> joinParts(const std::vector<std::vector<int
   std::vector<std::vector<int>> out;
   for (auto& m : merged)
     if (!m.empty()) {
-      // Most parts join nothing and arrive sorted; sorting them anyway was a tenth of the frame.
+      // Most parts join nothing and arrive sorted: sorting them again is n log n for nothing.
       if (!std::is_sorted(m.begin(), m.end())) std::sort(m.begin(), m.end());
       out.push_back(std::move(m));
     }

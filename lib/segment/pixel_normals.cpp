@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "io/finite_point.hpp"
+#include "segment/pixel_mask.hpp"
 
 namespace ccvfh::segment {
 namespace {
@@ -103,9 +104,9 @@ NormalImage computeNormals(const io::Cloud& cloud, int r, const std::vector<char
   int bu0 = w, bv0 = h, bu1 = -1, bv1 = -1;
   for (int v = 0; v < h; ++v) {  // each row's first and last wanted pixel, not every pixel
     const char* row = wanted.data() + static_cast<std::size_t>(v) * w;
-    int first = 0, last = w - 1;
-    while (first < w && !row[first]) ++first;
+    const int first = nextSet(row, 0, w);
     if (first == w) continue;
+    int last = w - 1;
     while (!row[last]) --last;
     bu0 = std::min(bu0, first); bu1 = std::max(bu1, last);
     bv0 = std::min(bv0, v); bv1 = v;
@@ -123,8 +124,9 @@ NormalImage computeNormals(const io::Cloud& cloud, int r, const std::vector<char
   const std::vector<char> near = nearWanted(wanted, w, ni.u0, ni.v0, ni.u1, ni.v1, margin);
   for (int v = ni.v0; v <= ni.v1; ++v) {
     in.advanceTo(v + r - iv0 + 1);  // the lowest table row this frame row reads
-    for (int u = ni.u0; u <= ni.u1; ++u) {
-      if (!near[static_cast<std::size_t>(v - ni.v0) * ww + (u - ni.u0)]) continue;
+    const char* near_row = near.data() + static_cast<std::size_t>(v - ni.v0) * ww;
+    for (int x = nextSet(near_row, 0, ww); x < ww; x = nextSet(near_row, x + 1, ww)) {
+      const int u = ni.u0 + x;
       const auto& p = cloud[v * w + u];
       if (!io::finitePoint(p)) continue;
       const Eigen::Vector3d c(p.x, p.y, p.z);

@@ -6,6 +6,7 @@
 #include "io/finite_point.hpp"
 #include "io/kinect_noise.hpp"
 #include "segment/part_union.hpp"
+#include "segment/pixel_mask.hpp"
 
 namespace ccvfh::segment {
 
@@ -33,9 +34,9 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     return (na - nb).dot(d) < 0 && d.norm() < 0.15f;
   };
   for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
+    const char* row = keep.data() + static_cast<std::size_t>(v) * w;
+    for (int u = nextSet(row, 0, w); u < w; u = nextSet(row, u + 1, w)) {
       const int i = v * w + u;
-      if (!keep[i]) continue;
       const Eigen::Vector3f p = cloud[i].getVector3fMap();
       const float tol = linkTolerance(opt, p.z());
       if (u + 1 < w && keep[i + 1] && (cloud[i + 1].getVector3fMap() - p).norm() < tol) {
@@ -67,8 +68,8 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
   }
   std::vector<int> slot(cloud.size(), -1);
   std::vector<std::vector<int>> parts;
-  for (int i = 0; i < static_cast<int>(cloud.size()); ++i) {
-    if (!keep[i]) continue;
+  const int n = static_cast<int>(cloud.size());
+  for (int i = nextSet(keep.data(), 0, n); i < n; i = nextSet(keep.data(), i + 1, n)) {
     const int root = uf.find(i);
     if (slot[root] < 0) {
       slot[root] = static_cast<int>(parts.size());

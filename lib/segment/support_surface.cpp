@@ -7,6 +7,7 @@
 #include "segment/footprint_polygon.hpp"
 #include "io/kinect_noise.hpp"
 #include "segment/part_union.hpp"
+#include "segment/pixel_mask.hpp"
 #include "segment/plane_fit.hpp"
 
 namespace ccvfh::segment {
@@ -158,8 +159,9 @@ std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptio
   if (!planes.empty()) {
     const Eigen::Vector4f c = planes.front().coefficients;
     const float min_height = opt.minHeight("organized");  // a string compare: not once per pixel
-    for (std::size_t i = 0; i < n; ++i)
-      if (keep[i] && heightAbove(c, cloud[i]) <= min_height) keep[i] = 0;
+    const int np = static_cast<int>(n);
+    for (int i = nextSet(keep.data(), 0, np); i < np; i = nextSet(keep.data(), i + 1, np))
+      if (heightAbove(c, cloud[i]) <= min_height) keep[i] = 0;
     if (outline && opt.within_support) {
       outline->e1 = c.head<3>().unitOrthogonal();
       outline->e2 = c.head<3>().cross(outline->e1);
