@@ -85,7 +85,10 @@ Segmentation segmentRansacEuclidean(const io::Cloud& cloud, const SegmentOptions
   }
   if (remaining.empty()) return seg;
 
-  pcl::search::KdTree<pcl::PointXYZRGB>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZRGB>);
+  // Unsorted radius searches: clustering needs each neighbourhood, not its order, and sorting
+  // hundreds of neighbours per point was a third of this method's time. The clusters are the same
+  // sets (finaliseObjects sorts their indices).
+  pcl::search::KdTree<pcl::PointXYZRGB>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZRGB>(false));
   pcl::IndicesPtr idx(new pcl::Indices(remaining));
   tree->setInputCloud(shared, idx);
   pcl::EuclideanClusterExtraction<pcl::PointXYZRGB> ec;
