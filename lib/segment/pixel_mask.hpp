@@ -1,8 +1,8 @@
 #pragma once
 // Walking a pixel mask (one char per pixel, non-zero where set) to its set pixels. After the
 // table is removed, about nine in ten pixels of a tabletop frame are unset (mOSD learn: 27 k of
-// 307 k kept, median), and stepping over them a byte and a branch at a time costs more than the
-// pixels that are set.
+// 307 k kept, median); the walks over a mask skip its zero runs a word at a time instead of
+// testing them a byte and a branch at a time.
 #include <cstdint>
 #include <cstring>
 

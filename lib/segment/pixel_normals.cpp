@@ -11,8 +11,9 @@ namespace {
 
 // Summed-area table of x, y, z and count over the finite points of a window of the frame, in
 // doubles. Only the last `kept` table rows are held, in a ring: the normals of frame row v read
-// table rows v-r to v+r+1, and a whole table, as large as the frame in doubles (10 MB), cost more
-// in memory traffic than the normals' arithmetic. The sums are the same either way.
+// table rows v-r to v+r+1, so a few rows do instead of a table as large as the frame (10 MB of
+// doubles). The sums are the same either way; the time per mOSD frame was the same within the
+// machine's noise (docs/segment.md, "Speed"), the memory is what it saves.
 class RollingIntegral {
  public:
   RollingIntegral(const io::Cloud& cloud, int u0, int v0, int u1, int v1, int kept)

@@ -86,7 +86,7 @@ Segmentation segmentRansacEuclidean(const io::Cloud& cloud, const SegmentOptions
   if (remaining.empty()) return seg;
 
   // Unsorted radius searches: clustering needs each neighbourhood, not its order, and sorting
-  // hundreds of neighbours per point was a third of this method's time. The clusters are the same
+  // hundreds of neighbours per point was more than half of this method's time (docs/segment.md). The clusters are the same
   // sets (finaliseObjects sorts their indices).
   pcl::search::KdTree<pcl::PointXYZRGB>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZRGB>(false));
   pcl::IndicesPtr idx(new pcl::Indices(remaining));
