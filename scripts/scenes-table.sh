@@ -10,6 +10,8 @@
 #   CV_BLOCK=10                          blocked cross-validation on the training frames: each run of
 #                                        CV_BLOCK consecutive frames is held out in turn (0: none)
 #   JOBS, SEED, SEGMENT_METHOD (default organized), SEGMENT_ARGS, DESCRIBE_ARGS, TRAIN_ARGS, CAMERA (JSON)
+#   SIZE_WEIGHT=W                        also color-cvfh-size (Color-CVFH + the object's extents), its 3
+#                                        extent columns weighed W in training (issue 14's size rows, docs/scenes.md)
 # PART runs one part of it, as a cluster job does (scripts/slurm/scenes-table.sh, docs/scale-out.md),
 # SHARDS=N slices each, TASK (default $SLURM_ARRAY_TASK_ID) picks the slice:
 #   segment    TASK = shard: segments a slice of the frames (sorted by path) and matches them
@@ -119,7 +121,7 @@ finish() {
   for d in "${descriptors[@]}"; do
     describe "$d"
     labelled "$out/$d/train.csv" "$out/$d/objects.csv" "${train_frames[@]}"
-    step "train $d" "$out/$d/model.yml" ccvfh-train -q "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
+    step "train $d" "$out/$d/model.yml" ccvfh-train -q "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" $(train_args "$d") \
       --expect-descriptor "$d" --output "$out/$d/model.yml"
     if (( held_out )); then
       labelled "$out/$d/test.csv" "$out/$d/objects.csv" "${test_frames[@]}"
@@ -137,7 +139,7 @@ finish() {
       mkdir -p "$f"
       labelled "$f/train.csv" "$out/$d/objects.csv" "${rest[@]}"
       labelled "$f/test.csv" "$out/$d/objects.csv" "${held[@]}"
-      step "train $d fold $b" "$f/model.yml" ccvfh-train -q "$f/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
+      step "train $d fold $b" "$f/model.yml" ccvfh-train -q "$f/train.csv" --seed "$seed" --jobs "$jobs" $(train_args "$d") \
         --expect-descriptor "$d" --output "$f/model.yml"
       step "evaluate $d fold $b" "$f/eval" ccvfh-eval -q classify --model "$f/model.yml" "$f/test.csv" --output "$f/eval"
       folds+=("$f/eval/predictions.csv")
@@ -170,6 +172,12 @@ finish() {
 }
 
 descriptors=(cvfh color-cvfh)
+[[ -z ${SIZE_WEIGHT:-} ]] || descriptors+=(color-cvfh-size)
+# shellcheck disable=SC2086  # TRAIN_ARGS is words
+train_args() {
+  echo ${TRAIN_ARGS:-}
+  if [[ $1 == color-cvfh-size ]]; then echo --column-weights "500:502=$SIZE_WEIGHT"; fi
+}
 case ${PART:-all} in
   all) segment_frames; finish ;;
   segment) task_shard 1; segment_frames "$task_index" "$SHARDS" ;;

@@ -1,5 +1,5 @@
 ccvfh_stage_library(ccvfh_describe
-  SOURCES color_histogram.cpp surface.cpp normals.cpp cvfh.cpp descriptor.cpp stock_pcl_module.cpp batch.cpp shards.cpp color_outline.cpp partial_views.cpp plot.cpp
+  SOURCES color_histogram.cpp principal_extents.cpp surface.cpp normals.cpp cvfh.cpp descriptor.cpp stock_pcl_module.cpp batch.cpp shards.cpp color_outline.cpp partial_views.cpp plot.cpp
   DEPENDS ccvfh_io ccvfh_pcl ccvfh_opencv Threads::Threads)
 ccvfh_unity_group(ccvfh_describe opencv plot.cpp)
 # The stock-PCL descriptors (*-pcl, our-cvfh, esf, gasd-color), loaded only when one is asked for.

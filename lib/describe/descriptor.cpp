@@ -9,6 +9,7 @@
 
 #include "describe/color_histogram.hpp"
 #include "describe/color_outline.hpp"
+#include "describe/principal_extents.hpp"
 #include "describe/stock_pcl_module.hpp"
 #include "io/input_error.hpp"
 
@@ -25,6 +26,7 @@ struct DescriptorInfo {
 const std::map<std::string, DescriptorInfo>& table() {
   static const std::map<std::string, DescriptorInfo> t = {
       {"color-cvfh", {kColorHistogramSize + kCvfhSize, true, true, true}},
+      {"color-cvfh-size", {kColorHistogramSize + kCvfhSize + kExtentBins, true, true, true}},
       {"color-cvfh-pcl", {kColorHistogramSize + kCvfhSize, true, true, true}},
       {"cvfh", {kCvfhSize, false, true, true}},
       {"cvfh-pcl", {kCvfhSize, false, true, true}},
@@ -46,6 +48,11 @@ const DescriptorInfo& info(const std::string& name) {
     throw io::InputError("--descriptor " + name + " is unknown (choose one of: " + all + ")");
   }
   return it->second;
+}
+
+// The paper's colour histogram comes first in these.
+bool startsWithColorHistogram(const std::string& d) {
+  return d == "color-cvfh" || d == "color-cvfh-size" || d == "color-cvfh-pcl" || d == "color-hist";
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
@@ -92,7 +99,7 @@ const std::vector<std::string>& reductionNames() {
 }
 
 const std::vector<std::string>& descriptorNames() {
-  static const std::vector<std::string> n = {"color-cvfh", "cvfh", "color-hist", "vfh", "our-cvfh", "esf",
+  static const std::vector<std::string> n = {"color-cvfh", "color-cvfh-size", "cvfh", "color-hist", "vfh", "our-cvfh", "esf",
                                              "gasd-color", "color-cvfh-pcl", "cvfh-pcl", "vfh-pcl"};
   return n;
 }
@@ -105,18 +112,20 @@ std::vector<DescriptorPart> descriptorParts(const std::string& d) {
   const DescriptorInfo& di = info(d);
   std::vector<DescriptorPart> parts;
   std::size_t at = 0;
-  if (d == "color-cvfh" || d == "color-cvfh-pcl" || d == "color-hist") {
+  if (startsWithColorHistogram(d)) {
     parts.push_back({"H", 0, kHueBins});
     parts.push_back({"S", kHueBins, kSaturationBins});
     parts.push_back({"V", kHueBins + kSaturationBins, kValueBins});
     at = kColorHistogramSize;
   }
-  if (di.dimension == at + kCvfhSize) {
+  const std::size_t extent = d == "color-cvfh-size" ? kExtentBins : 0;
+  if (di.dimension == at + kCvfhSize + extent) {
     parts.push_back({"f1", at, kAngleBins});
     parts.push_back({"f2", at + kAngleBins, kAngleBins});
     parts.push_back({"f3", at + 2 * kAngleBins, kAngleBins});
     parts.push_back({"SDC", at + 3 * kAngleBins, kShapeBins});
     parts.push_back({"viewpoint", at + 3 * kAngleBins + kShapeBins, kViewpointBins});
+    if (extent > 0) parts.push_back({"extent", at + kCvfhSize, extent});
   } else if (parts.empty()) {
     parts.push_back({d, 0, di.dimension});
   }
@@ -128,6 +137,9 @@ std::optional<std::size_t> descriptorPartOffset(const std::string& whole, const 
   static const std::map<std::pair<std::string, std::string>, std::size_t> offsets = {
       {{"color-cvfh", "color-hist"}, 0},
       {{"color-cvfh", "cvfh"}, kColorHistogramSize},
+      {{"color-cvfh-size", "color-cvfh"}, 0},
+      {{"color-cvfh-size", "color-hist"}, 0},
+      {{"color-cvfh-size", "cvfh"}, kColorHistogramSize},
       {{"color-cvfh-pcl", "color-hist"}, 0},
       {{"color-cvfh-pcl", "cvfh-pcl"}, kColorHistogramSize},
   };
@@ -180,6 +192,7 @@ nlohmann::json descriptorParameters(const DescribeOptions& opt) {
     p["region_normal_radius_m"] = shortest(opt.cvfh.region_normal_radius);
     p["min_region_points"] = opt.cvfh.min_region_points;
   }
+  if (opt.descriptor == "color-cvfh-size") p["extent"] = "principal axes, largest first, 1-99 % rank range, metres";
   return p;
 }
 
@@ -221,7 +234,7 @@ std::vector<float> describeCloud(const io::LoadedCloud& cloud, const DescribeOpt
   if (di.color && !cloud.has_color) throw UnusableCloud("has no colour field (rgb/rgba), which " + d + " needs");
   std::vector<float> out;
   out.reserve(di.dimension);
-  if (d == "color-cvfh" || d == "color-cvfh-pcl" || d == "color-hist") {
+  if (startsWithColorHistogram(d)) {
     const io::Cloud interior = opt.color_outline_trim > 0 ? colorInterior(cloud, opt.color_outline_trim) : io::Cloud();
     const io::Cloud& colours = opt.color_outline_trim > 0 ? interior : *cloud.cloud;
     out = opt.color_value_norm == "median" ? colorHistogramValueNormalised(colours) : colorHistogram(colours);
@@ -265,6 +278,10 @@ std::vector<float> describeCloud(const io::LoadedCloud& cloud, const DescribeOpt
     }
   }
   out.insert(out.end(), h.begin(), h.end());
+  if (d == "color-cvfh-size") {
+    const auto e = principalExtents(s);
+    out.insert(out.end(), e.begin(), e.end());
+  }
   return finiteOrThrow(std::move(out));
 }
 

@@ -7,6 +7,7 @@
 #include "describe/batch.hpp"
 #include "describe/color_histogram.hpp"
 #include "describe/partial_views.hpp"
+#include "describe/principal_extents.hpp"
 #include "io/input_error.hpp"
 #include "support/test_support.hpp"
 #include "test_clouds.hpp"
@@ -65,6 +66,24 @@ TEST(Descriptor, ColorCvfhIsColourThenCvfh) {
   ASSERT_EQ(full.size(), 500u);
   EXPECT_TRUE(std::equal(c.begin(), c.end(), full.begin()));
   EXPECT_TRUE(std::equal(v.begin(), v.end(), full.begin() + 192));
+}
+
+TEST(Descriptor, ColorCvfhSizeIsThePapersColorCvfhThenTheExtents) {
+  const auto cloud = testdata::boxAndCylinder();
+  DescribeOptions opt;
+  const auto paper = describeCloud(cloud, opt);
+  opt.descriptor = "color-cvfh-size";
+  const auto sized = describeCloud(cloud, opt);
+  ASSERT_EQ(sized.size(), 503u);
+  EXPECT_TRUE(std::equal(paper.begin(), paper.end(), sized.begin()));
+  const auto e = principalExtents(finiteSurface(cloud));
+  EXPECT_TRUE(std::equal(e.begin(), e.end(), sized.begin() + 500));
+  EXPECT_EQ(descriptorParts("color-cvfh-size").back().name, "extent");
+  EXPECT_EQ(descriptorPartOffset("color-cvfh-size", "color-cvfh"), std::optional<std::size_t>(0));
+  EXPECT_EQ(descriptorPartOffset("color-cvfh-size", "cvfh"), std::optional<std::size_t>(kColorHistogramSize));
+  // The paper's parameters stay as they were; the sized one says what its last bins are.
+  EXPECT_FALSE(descriptorParameters(DescribeOptions{}).contains("extent"));
+  EXPECT_TRUE(descriptorParameters(opt).contains("extent"));
 }
 
 TEST(Descriptor, UnusableCloudsAreNamedNotNan) {
