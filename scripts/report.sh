@@ -42,7 +42,11 @@ trained on the captures and two partial views of each (\`ccvfh-describe --partia
 on validation scenes, docs/scenes.md), "Color-CVFH + views"; when the reproduction made them, also
 Color-CVFH trained on captures filmed as the scenes film the objects (their distances and light:
 \`ccvfh-synth objects --capture-distance 0.75 1.25 --lighting scene\`) and two partial views of each,
-"Color-CVFH + matched captures", what the validation scenes' rows together chose.
+"Color-CVFH + matched captures", what the validation scenes' rows together chose; and the improved
+descriptor, Color-CVFH followed by the object's three extents (\`--descriptor color-cvfh-size\`,
+the extents weighed 10 in training), trained on objects cut by the same segmentation from scenes
+with one object each (\`scripts/scene-cut-captures.sh\` on \`ccvfh-synth scenes --isolate\` of another
+seed), "Color-CVFH + size + scene-cut captures" (docs/scenes.md, "Size").
 Objects are segmented with \`$(grep -m1 '"method"' "$(find "$results/table2/segments" -name segments.json | sort | head -1)" | sed 's/.*: "\(.*\)".*/\1/')\`;
 only segments that match a ground-truth object (IoU >= 0.5) are classified.
 
@@ -54,7 +58,7 @@ $(json_block "$results/table2/segmentation.json" overall)
 $(cat "$results/table2/comparison/comparison.md")
 
 Confusion matrices: \`$results/table2/cvfh/eval/confusion.png\`, \`$results/table2/color-cvfh/eval/confusion.png\`,
-\`$results/table2/color-cvfh-views/eval/confusion.png\`$([[ -d $results/table2/color-cvfh-matched ]] && printf ', `%s`' "$results/table2/color-cvfh-matched/eval/confusion.png").
+\`$results/table2/color-cvfh-views/eval/confusion.png\`$([[ -d $results/table2/color-cvfh-matched ]] && printf ', `%s`' "$results/table2/color-cvfh-matched/eval/confusion.png")$([[ -d $results/table2/color-cvfh-size ]] && printf ', `%s`' "$results/table2/color-cvfh-size/eval/confusion.png").
 
 ## Grasp run (UR5, Color-CVFH classifier of Table II)
 | scene | objects | planned | plan check | worst grasp-point error vs true visible centroid (m) |

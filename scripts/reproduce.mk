@@ -46,6 +46,8 @@ $(DATA)/synth-table2/scenes/.complete:
 	$(MAKE) -f Makefile.datasets $@ DATA=$(DATA) BIN=$(BIN) $(SYNTH_ARGS)
 $(DATA)/synth-table2/matched-objects/.complete:
 	$(MAKE) -f Makefile.datasets $@ DATA=$(DATA) BIN=$(BIN) $(SYNTH_ARGS)
+$(DATA)/synth-table2/scene-cut-objects/.complete:
+	$(MAKE) -f Makefile.datasets $@ DATA=$(DATA) BIN=$(BIN) $(SYNTH_ARGS)
 
 ifeq ($(SLURM),1)
 $(RESULTS)/table1/.complete: $(T1_DEPS)
@@ -69,8 +71,9 @@ $(RESULTS)/table1/.complete: $(RESULTS)/table1/.chain-0 $(RESULTS)/table1/.chain
 	touch $@
 endif
 $(RESULTS)/table2/.complete: $(DATA)/synth-table2/objects/.complete $(DATA)/synth-table2/scenes/.complete \
-                             $(DATA)/synth-table2/matched-objects/.complete
-	MATCHED_CAPTURES=$(DATA)/synth-table2/matched-objects $(RUN_TABLE)table2.sh $(DATA)/synth-table2/objects $(DATA)/synth-table2/scenes $(RESULTS)/table2
+                             $(DATA)/synth-table2/matched-objects/.complete $(DATA)/synth-table2/scene-cut-objects/.complete
+	MATCHED_CAPTURES=$(DATA)/synth-table2/matched-objects SCENE_CUT_CAPTURES=$(DATA)/synth-table2/scene-cut-objects \
+	  $(RUN_TABLE)table2.sh $(DATA)/synth-table2/objects $(DATA)/synth-table2/scenes $(RESULTS)/table2
 	touch $@
 $(RESULTS)/grasp/.complete: $(RESULTS)/table2/.complete
 	scripts/grasp-run.sh $(RESULTS)/table2 $(DATA)/synth-table2/scenes $(RESULTS)/grasp 3

@@ -8,7 +8,8 @@
 # PART runs one part of it, as a cluster job does (scripts/slurm/table2.sh, docs/scale-out.md),
 # SHARDS=N slices each, TASK (default $SLURM_ARRAY_TASK_ID) picks the slice:
 #   segment          TASK = shard: segments and matches a slice of the scenes
-#   describe-train   TASK = training x N + shard: a part of the training features (3 trainings)
+#   describe-train   TASK = training x N + shard: a part of the training features (3 trainings,
+#                    one more for each of MATCHED_CAPTURES and SCENE_CUT_CAPTURES)
 #   describe-scenes  TASK = descriptor x N + shard: a part of the scene objects' features
 #   finish           merges the parts (naming any missing shard), then trains, scores, compares
 # Without PART, everything runs here, unsharded.
@@ -26,12 +27,30 @@ descriptors=(cvfh color-cvfh)
 # it is reported beside the paper's two. With MATCHED_CAPTURES=DIR (the same objects filmed as the
 # scenes film them: `ccvfh-synth objects --capture-distance 0.75 1.25 --lighting scene`), a fourth,
 # color-cvfh-matched: those captures and two partial views of each, what the study's rows together
-# chose (docs/scenes.md).
+# chose (docs/scenes.md). With SCENE_CUT_CAPTURES=DIR (objects cut from single-object scenes by
+# the same segmentation: scripts/scene-cut-captures.sh), color-cvfh-size: Color-CVFH and the
+# object's extents (`--descriptor color-cvfh-size`), the extents weighed SIZE_WEIGHT (default 10)
+# in training, what issue 14's validation scenes chose (docs/scenes.md, "Size").
 trainings=(cvfh color-cvfh color-cvfh-views)
 [[ -z ${MATCHED_CAPTURES:-} ]] || trainings+=(color-cvfh-matched)
-training_descriptor() { if [[ $1 == color-cvfh-* ]]; then echo color-cvfh; else echo "$1"; fi; }
-training_args() { if [[ $1 == color-cvfh-* ]]; then echo --partial-views 2; fi; }
-training_captures() { if [[ $1 == color-cvfh-matched ]]; then echo "$MATCHED_CAPTURES"; else echo "$train_dir"; fi; }
+[[ -z ${SCENE_CUT_CAPTURES:-} ]] || { trainings+=(color-cvfh-size); descriptors+=(color-cvfh-size); }
+size_weight=${SIZE_WEIGHT:-10}
+training_descriptor() {
+  case $1 in color-cvfh-size) echo "$1" ;; color-cvfh-*) echo color-cvfh ;; *) echo "$1" ;; esac
+}
+training_args() { if [[ $1 == color-cvfh-views || $1 == color-cvfh-matched ]]; then echo --partial-views 2; fi; }
+training_captures() {
+  case $1 in
+    color-cvfh-matched) echo "$MATCHED_CAPTURES" ;;
+    color-cvfh-size) echo "$SCENE_CUT_CAPTURES" ;;
+    *) echo "$train_dir" ;;
+  esac
+}
+# shellcheck disable=SC2086  # TRAIN_ARGS is words
+train_args() {
+  echo ${TRAIN_ARGS:-}
+  if [[ $1 == color-cvfh-size ]]; then echo --column-weights "500:502=$size_weight"; fi
+}
 require_tools ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-dataset
 mkdir -p "$out/segments"
 
@@ -83,7 +102,8 @@ match_scene() {
 
 train() {
   local d=$1
-  step "train $d" "$out/$d/model.yml" ccvfh-train "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
+  # shellcheck disable=SC2046  # the arguments are words
+  step "train $d" "$out/$d/model.yml" ccvfh-train "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" $(train_args "$d") \
     --expect-descriptor "$(training_descriptor "$d")" --output "$out/$d/model.yml"
 }
 score_segmentation() {
@@ -104,6 +124,7 @@ compare() {
   local metrics=() names="CVFH,Color-CVFH,Color-CVFH + views"
   for t in "${trainings[@]}"; do metrics+=("$out/$t/eval/metrics.json"); done
   [[ -z ${MATCHED_CAPTURES:-} ]] || names+=",Color-CVFH + matched captures"
+  [[ -z ${SCENE_CUT_CAPTURES:-} ]] || names+=",Color-CVFH + size + scene-cut captures"
   step "compare" "$out/comparison" ccvfh-eval compare "${metrics[@]}" --names "$names" --paper table2 \
     --paper-results "$root/data-manifests/paper-results.json" --output "$out/comparison"
   log "Table II: $out/comparison/comparison.md"

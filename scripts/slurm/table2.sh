@@ -15,9 +15,12 @@ pipeline_run table2.sh "$3" "$@"
 # The scenes' segmentation and the training features need nothing else; the scene objects need
 # every scene segmented. finish runs after any outcome, so that it names a failed shard.
 submit segment "$w" "" PART=segment SHARDS="$w" -- "${run[@]}"; segment=$job
-trainings=3  # scripts/table2.sh's, and one more with matched captures
-[[ -z ${MATCHED_CAPTURES:-} ]] || trainings=4
+# scripts/table2.sh's trainings and scene descriptors: one more training with matched captures,
+# one more of each with scene-cut captures.
+trainings=3 descriptors=2
+[[ -z ${MATCHED_CAPTURES:-} ]] || trainings=$((trainings + 1))
+[[ -z ${SCENE_CUT_CAPTURES:-} ]] || { trainings=$((trainings + 1)); descriptors=$((descriptors + 1)); }
 submit describe-train $((trainings * w)) "" PART=describe-train SHARDS="$w" -- "${run[@]}"; train=$job
-submit describe-scenes $((2 * w)) "afterok:$segment" PART=describe-scenes SHARDS="$w" -- "${run[@]}"
+submit describe-scenes $((descriptors * w)) "afterok:$segment" PART=describe-scenes SHARDS="$w" -- "${run[@]}"
 submit finish 1 "afterany:$train:$job" PART=finish SHARDS="$w" -- "${run[@]}"
 submitted "Table II: $3/comparison/comparison.md"

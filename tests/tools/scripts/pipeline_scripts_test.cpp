@@ -97,7 +97,7 @@ TEST(PipelineScripts, Table2RunsOnAUsersCapturesAndScenes) {
 
 // scripts/table2.sh's parts run one by one, as cluster tasks would, with more shards than scenes
 // (so some slices are empty): the same files as the whole run in another folder. With matched
-// captures, as scripts/reproduce.mk runs it: four trainings.
+// and scene-cut captures, as scripts/reproduce.mk runs it: five trainings.
 TEST(PipelineScripts, Table2PartsWithMoreShardsThanScenesWriteWhatTheWholeRunWrites) {
   ScratchDir dir;
   const std::string captures = "-q objects --set table2 --frames-per-video 2 --instances 1 --output ";
@@ -106,11 +106,21 @@ TEST(PipelineScripts, Table2PartsWithMoreShardsThanScenesWriteWhatTheWholeRunWri
                                              " --capture-distance 0.75 1.25 --lighting scene").exit_code, 0);
   ASSERT_EQ(test::runTool("ccvfh-synth", "-q scenes --count 3 --seed 4 --output " + shellQuote((dir / "scenes").string()))
                 .exit_code, 0);
+  // Single-object scenes of another seed, cut by the same segmentation (2 folds: a class may have
+  // only two of these objects).
+  ASSERT_EQ(test::runTool("ccvfh-synth", "-q scenes --count 4 --seed 5 --isolate --output " +
+                                             shellQuote((dir / "isolated").string())).exit_code, 0);
+  ASSERT_EQ(sh("BIN=" + shellQuote(CCVFH_TOOL_DIR) + " JOBS=1 " +
+               shellQuote(std::string(CCVFH_SOURCE_DIR) + "/scripts/scene-cut-captures.sh") + " " +
+               shellQuote((dir / "isolated").string()) + " " + shellQuote((dir / "scene-cut").string()) + " >" +
+               shellQuote((dir / "log").string()) + " 2>&1"), 0) << test::readText(dir / "log");
+  EXPECT_TRUE(fs::exists(dir / "scene-cut" / "rgbd-dataset" / "ball")) << test::readText(dir / "log");
   // Each run in a folder of its own with the output folder "out": ids and paths then read the same.
   const auto run = [&](const std::string& where, const std::string& env) {
     fs::create_directories(dir / where);
     return sh("cd " + shellQuote((dir / where).string()) + " && BIN=" + shellQuote(CCVFH_TOOL_DIR) +
-              " TRAIN_ARGS='--folds 2' JOBS=1 MATCHED_CAPTURES=" + shellQuote((dir / "matched").string()) + " " + env +
+              " TRAIN_ARGS='--folds 2' JOBS=1 MATCHED_CAPTURES=" + shellQuote((dir / "matched").string()) +
+              " SCENE_CUT_CAPTURES=" + shellQuote((dir / "scene-cut").string()) + " " + env +
               " " + shellQuote(std::string(CCVFH_SOURCE_DIR) + "/scripts/table2.sh") +
               " " + shellQuote((dir / "captures").string()) + " " + shellQuote((dir / "scenes").string()) + " out >" +
               shellQuote((dir / "log").string()) + " 2>&1");
@@ -124,9 +134,9 @@ TEST(PipelineScripts, Table2PartsWithMoreShardsThanScenesWriteWhatTheWholeRunWri
       EXPECT_EQ(test::readText(dir / "log").find("run  match"), std::string::npos) << test::readText(dir / "log");
     }
   }
-  // Four trainings (cvfh, color-cvfh, color-cvfh-views, color-cvfh-matched), two descriptors of
-  // the scene objects.
-  for (const auto& [part, groups] : {std::pair<const char*, int>{"describe-train", 4}, {"describe-scenes", 2}})
+  // Five trainings (cvfh, color-cvfh, color-cvfh-views, color-cvfh-matched, color-cvfh-size),
+  // three descriptors of the scene objects.
+  for (const auto& [part, groups] : {std::pair<const char*, int>{"describe-train", 5}, {"describe-scenes", 3}})
     for (int t = 0; t < groups * shards; ++t)
       ASSERT_EQ(run("parts", std::string("PART=") + part + " SHARDS=7 TASK=" + std::to_string(t)), 0)
           << test::readText(dir / "log");
@@ -139,7 +149,11 @@ TEST(PipelineScripts, Table2PartsWithMoreShardsThanScenesWriteWhatTheWholeRunWri
     ++compared;
   }
   EXPECT_GT(compared, 30u);
-  EXPECT_NE(test::readText(dir / "whole" / "out" / "comparison" / "comparison.md").find("Color-CVFH + matched captures"),
+  const std::string table = test::readText(dir / "whole" / "out" / "comparison" / "comparison.md");
+  EXPECT_NE(table.find("Color-CVFH + matched captures"), std::string::npos) << table;
+  EXPECT_NE(table.find("Color-CVFH + size + scene-cut captures"), std::string::npos) << table;
+  // The size training's extents are weighed as table2.sh says.
+  EXPECT_NE(test::readText(dir / "whole" / "out" / "color-cvfh-size" / "model.yml.step").find("500:502=10"),
             std::string::npos);
 }
 
