@@ -164,14 +164,18 @@ SceneResult sceneResult(const Layout& L, const RenderedFrame& fr, const std::vec
   res.labels.height = res.cloud.height;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::vector<Vec3> vis_sum(visible.size(), Vec3::Zero());  // by object id
+  const RenderWindow& w = fr.window;
   for (int v = 0; v < k.height; ++v)
     for (int u = 0; u < k.width; ++u) {
-      const std::size_t i = fr.index(u, v);
-      pcl::PointXYZRGB& p = res.cloud[i];
-      p.r = static_cast<std::uint8_t>((fr.rgb[i] >> 16) & 0xff);
-      p.g = static_cast<std::uint8_t>((fr.rgb[i] >> 8) & 0xff);
-      p.b = static_cast<std::uint8_t>(fr.rgb[i] & 0xff);
-      const float z = fr.depth[i];
+      // Outside a render window: no return, as beyond the table's edge.
+      const bool inside = u >= w.u0 && u < w.u1 && v >= w.v0 && v < w.v1;
+      const std::size_t i = inside ? fr.index(u, v) : 0;
+      pcl::PointXYZRGB& p = res.cloud[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u)];
+      const std::uint32_t rgb = inside ? fr.rgb[i] : 0u;
+      p.r = static_cast<std::uint8_t>((rgb >> 16) & 0xff);
+      p.g = static_cast<std::uint8_t>((rgb >> 8) & 0xff);
+      p.b = static_cast<std::uint8_t>(rgb & 0xff);
+      const float z = inside ? fr.depth[i] : nan;
       std::uint32_t label = 0;
       if (std::isnan(z)) {
         p.x = p.y = p.z = nan;
@@ -182,7 +186,7 @@ SceneResult sceneResult(const Layout& L, const RenderedFrame& fr, const std::vec
         label = fr.id[i] == 0 ? 1u : static_cast<std::uint32_t>(10 * fr.id[i]);
         if (fr.id[i] >= 2) vis_sum[static_cast<std::size_t>(fr.id[i])] += Vec3(p.x, p.y, p.z);
       }
-      res.labels[i].label = label;
+      res.labels[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u)].label = label;
     }
 
   // Camera frame = R^T (world - eye).
@@ -244,8 +248,13 @@ std::vector<SceneResult> renderIsolatedObjects(const SceneSetOptions& o, int ind
     alone.models = {d.layout.models[j]};
     alone.yaw = {d.layout.yaw[j]};
     const int kid = alone.placed[0].id;
-    const RenderedFrame fr = renderFrame(alone.placed, alone.table, alone.camera, k, alone.light, alone.sensor,
-                                         {0, 0, k.width, k.height},
+    RenderWindow window{0, 0, k.width, k.height};
+    if (o.isolate_margin > 0) {
+      const PlacedShape& ps = alone.placed[0];
+      const Vec3 centre = ps.rotation * ps.shape->boundingCentre() + ps.translation;
+      window = projectSphere(alone.camera, k, centre, ps.shape->boundingRadius(), o.isolate_margin);
+    }
+    const RenderedFrame fr = renderFrame(alone.placed, alone.table, alone.camera, k, alone.light, alone.sensor, window,
                                          deriveSeed(o.seed, "isolated", {static_cast<std::uint64_t>(index),
                                                                          static_cast<std::uint64_t>(kid)}));
     const std::vector<int> visible = visiblePoints(fr, kid);

@@ -44,12 +44,15 @@ void SceneSetOptions::check() const {
     throw io::InputError("--min-objects and --max-objects must satisfy 1 <= min <= max <= 6 (there are 6 objects)");
   if (first_index < 0 || first_index > 1000000) throw io::InputError("--first-index must be between 0 and 1000000");
   if (jobs < 0 || jobs > 1024) throw io::InputError("--jobs must be between 0 (all cores) and 1024");
+  if (isolate_margin < 0 || isolate_margin > 640) throw io::InputError("--isolate-margin must be between 0 and 640 pixels");
+  if (isolate_margin > 0 && !isolate) throw io::InputError("--isolate-margin needs --isolate (it crops each object's own frame)");
 }
 
 nlohmann::json SceneSetOptions::toJson() const {
   nlohmann::json j = {{"seed", seed}, {"count", count}, {"min_objects", min_objects}, {"max_objects", max_objects},
                       {"first_index", first_index}};
   if (isolate) j["isolate"] = true;  // the default set's scenes.json stays as it was
+  if (isolate_margin > 0) j["isolate_margin_px"] = isolate_margin;
   return j;
 }
 

@@ -43,6 +43,10 @@ struct SceneSetOptions {
   // Each object of each scene rendered alone, the others taken away (same camera, light, table
   // and pose): one scene per object, scene_NNN_kK (issue 14's study: objects without occlusion)
   bool isolate = false;
+  // With isolate, > 0: only a window around the object is rendered, this many pixels beyond the
+  // image of its bounding sphere; the rest of the frame gives no return. A fifth of the pixels
+  // at tabletop range, so training scenes cost a fifth (docs/scenes.md, "Size"). 0: the whole frame.
+  int isolate_margin = 0;
   int jobs = 0;
   void check() const;
   nlohmann::json toJson() const;

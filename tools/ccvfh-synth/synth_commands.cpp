@@ -59,6 +59,9 @@ SynthCommand addScenesCommand(CLI::App& app) {
   sub->add_option("--first-index", opt->first_index, "Number of the first scene (to extend a set)")->capture_default_str();
   sub->add_flag("--isolate", opt->isolate, "Each object of each scene alone, the others taken away (same camera, "
                                            "light and pose): scene_NNN_kK, the objects without occlusion");
+  sub->add_option("--isolate-margin", opt->isolate_margin,
+                  "With --isolate: render only a window PX pixels beyond each object's image (no return "
+                  "elsewhere); 0 renders the whole frame")->capture_default_str();
   sub->add_option("--jobs", opt->jobs, "Threads (0: all cores); never changes the output")->capture_default_str();
   return {sub, [opt] {
             opt->check();

@@ -128,6 +128,47 @@ TEST(SceneSet, IsolatedObjectsAreTheScenesObjectsAloneAndUnhidden) {
   EXPECT_TRUE(iso.toJson()["isolate"].get<bool>());
 }
 
+// --isolate-margin: each object's frame rendered only around it. The object is whole (its points
+// are those of the full frame but for the noise, drawn in another order), nothing outside the
+// window returns, and the frame keeps its 640 x 480 grid.
+TEST(SceneSet, IsolatedObjectsInAWindowKeepTheWholeObjectAndNothingFarFromIt) {
+  SceneSetOptions o;
+  o.output = "unused";
+  o.count = 1;
+  o.seed = 3;
+  o.isolate = true;
+  const std::vector<SceneResult> full = renderIsolatedObjects(o, 2);
+  o.isolate_margin = 40;
+  const std::vector<SceneResult> cropped = renderIsolatedObjects(o, 2);
+  ASSERT_EQ(cropped.size(), full.size());
+  for (std::size_t j = 0; j < full.size(); ++j) {
+    ASSERT_EQ(cropped[j].cloud.width, 640u);
+    ASSERT_EQ(cropped[j].cloud.height, 480u);
+    const int k = full[j].description["objects"][0]["k"];
+    const std::uint32_t mine = static_cast<std::uint32_t>(10 * k);
+    std::size_t object_full = 0, object_cropped = 0, returns_full = 0, returns_cropped = 0;
+    for (std::size_t i = 0; i < full[j].labels.size(); ++i) {
+      object_full += full[j].labels[i].label == mine;
+      object_cropped += cropped[j].labels[i].label == mine;
+      returns_full += std::isfinite(full[j].cloud[i].z);
+      returns_cropped += std::isfinite(cropped[j].cloud[i].z);
+    }
+    EXPECT_NEAR(static_cast<double>(object_cropped), static_cast<double>(object_full), 0.02 * object_full) << k;
+    EXPECT_EQ(cropped[j].description["objects"][0]["visible_points"].get<std::size_t>(), object_cropped);
+    // Enough table is left for the support plane (ccvfh-segment asks for 5000 inliers), and most
+    // of the frame is gone.
+    EXPECT_GT(returns_cropped - object_cropped, 5000u) << k;
+    EXPECT_LT(returns_cropped, returns_full / 2) << k;
+  }
+  EXPECT_EQ(o.toJson()["isolate_margin_px"], 40);
+  SceneSetOptions bad = o;
+  bad.isolate = false;
+  EXPECT_THROW(bad.check(), io::InputError);
+  bad = o;
+  bad.isolate_margin = -1;
+  EXPECT_THROW(bad.check(), io::InputError);
+}
+
 TEST(SceneSet, IsolatedSetWritesOneSceneAnObject) {
   test::ScratchDir dir;
   SceneSetOptions o;
