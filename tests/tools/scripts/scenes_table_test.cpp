@@ -15,7 +15,7 @@ using test::ScratchDir;
 using test::shellQuote;
 
 int runScenesTable(const ScratchDir& dir, const fs::path& frames, const fs::path& mat) {
-  const std::string cmd = "BIN=" + shellQuote(CCVFH_TOOL_DIR) + " TRAIN_ARGS='--folds 2' JOBS=2 CV_BLOCK=2 " +
+  const std::string cmd = "BIN=" + shellQuote(CCVFH_TOOL_DIR) + " TRAIN_ARGS='--folds 2' JOBS=2 CV_BLOCK=2 SIZE_WEIGHT=10 " +
                           "TRAIN_FRAMES=31-34 TEST_FRAMES=35-40 " +
                           shellQuote(std::string(CCVFH_SOURCE_DIR) + "/scripts/scenes-table.sh") + " " +
                           shellQuote(frames.string()) + " " + shellQuote(mat.string()) + " " +
@@ -39,13 +39,17 @@ TEST(ScenesTable, RunsOnRealWashingtonScenesFrames) {
       fs::copy_file(real_frames / name, frames / name);
     }
   ASSERT_EQ(runScenesTable(dir, frames, mat), 0) << test::readText(dir / "log");
-  for (const char* d : {"cvfh", "color-cvfh"}) {
+  // SIZE_WEIGHT adds color-cvfh-size, its extents weighed so in every training.
+  for (const char* d : {"cvfh", "color-cvfh", "color-cvfh-size"}) {
     const auto m = nlohmann::json::parse(test::readText(dir / "out" / d / "eval" / "metrics.json"));
     EXPECT_EQ(m["format"], "ccvfh-metrics/1") << d;
     EXPECT_GT(m["samples"].get<int>(), 0) << d;
     EXPECT_TRUE(fs::exists(dir / "out" / d / "eval" / "confusion.png"));
     EXPECT_TRUE(fs::exists(dir / "out" / d / "cv" / "eval" / "metrics.json"));
   }
+  EXPECT_NE(test::readText(dir / "out" / "color-cvfh-size" / "model.yml.step").find("--folds 2 --column-weights 500:502=10"),
+            std::string::npos);
+  EXPECT_EQ(test::readText(dir / "out" / "color-cvfh" / "model.yml.step").find("column-weights"), std::string::npos);
   const std::string table = test::readText(dir / "out" / "comparison" / "comparison.md");
   EXPECT_NE(table.find("vs. all"), std::string::npos) << table;
   const auto det = nlohmann::json::parse(test::readText(dir / "out" / "detection.json"));
