@@ -22,5 +22,8 @@ for t in ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-grasp ccvfh-s
   [[ -x build/bin/$t ]] || { echo "reproduce: build/bin/$t was not built" >&2; exit 1; }
 done
 echo "reproduce: tools built after ${SECONDS} s" >&2
-make -f scripts/reproduce.mk -j"$(nproc)" SCALE="${SCALE:-full}" SLURM="${SLURM:-}" WRGBD="${WRGBD:-}" RESULTS="${RESULTS:-results}" DATA="${DATA:-data}"
+# One make slot more than cores: with one per core, the long Table II recipe held a slot while
+# Table I waited for the other, and each core idled for half a minute in all (a CPU sampler over
+# the run, docs/scenes.md "Size"); the steps' outputs do not depend on it.
+make -f scripts/reproduce.mk -j"$(( $(nproc) + 1 ))" SCALE="${SCALE:-full}" SLURM="${SLURM:-}" WRGBD="${WRGBD:-}" RESULTS="${RESULTS:-results}" DATA="${DATA:-data}"
 echo "reproduce: done after ${SECONDS} s — see ${RESULTS:-results}/report.md" >&2
