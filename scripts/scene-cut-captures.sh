@@ -16,6 +16,8 @@ source "$root/scripts/lib/pipeline.sh"
 scenes=$1 out=$2
 jobs=${JOBS:-$(nproc)} method=${SEGMENT_METHOD:-ransac-euclidean} seed=${SEED:-1}
 require_tools ccvfh-segment ccvfh-dataset
+# The truth tables below are read a field at a time; a comma or quote in the ids would be quoted.
+[[ $scenes != *[,\"]* ]] || die "$scenes: the folder's path holds a comma or a quote; move or link the scenes elsewhere"
 mkdir -p "$out"
 mapfile -t scene_pcds < <(find "$scenes" -maxdepth 1 -name 'scene_*.pcd' ! -name '*_labels.pcd' | LC_ALL=C sort)
 (( ${#scene_pcds[@]} > 0 )) || die "$scenes: no scene_NNN.pcd files (ccvfh-synth scenes --isolate writes them)"
@@ -27,15 +29,7 @@ seg_out="$out/segments"
 mkdir -p "$out/segments"
 step "segment ${#scene_pcds[@]} scenes" "$seg_out" ccvfh-segment -q "${scene_pcds[@]}" --jobs "$jobs" \
   --method "$method" --seed "$seed" --output "$seg_out"
-match_scene() {
-  local name
-  name=$(basename "$1" .pcd)
-  step "match $name" "$out/segments/$name.truth.csv" ccvfh-dataset -q label-segments "$out/segments/$name" \
-    --truth "$scenes/${name}_labels.pcd" --scene-json "$scenes/$name.json" --output "$out/segments/$name.truth.csv"
-}
-export -f match_scene step log die
-export out scenes PIPELINE_NAME FORCE PATH
-printf '%s\n' "${scene_pcds[@]}" | xargs -P "$jobs" -I{} bash -c 'match_scene "$1"' _ {}
+printf '%s\n' "${scene_pcds[@]}" | match_scenes
 
 # The layout, in a temporary folder renamed at the end: a half-written dataset is never read.
 # Copying is cheap, so it is redone every run and follows the segments whenever they change.

@@ -121,7 +121,7 @@ finish() {
   for d in "${descriptors[@]}"; do
     describe "$d"
     labelled "$out/$d/train.csv" "$out/$d/objects.csv" "${train_frames[@]}"
-    step "train $d" "$out/$d/model.yml" ccvfh-train -q "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" $(train_args "$d") \
+    step "train $d" "$out/$d/model.yml" ccvfh-train -q "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" $(train_options "$d") \
       --expect-descriptor "$d" --output "$out/$d/model.yml"
     if (( held_out )); then
       labelled "$out/$d/test.csv" "$out/$d/objects.csv" "${test_frames[@]}"
@@ -139,7 +139,7 @@ finish() {
       mkdir -p "$f"
       labelled "$f/train.csv" "$out/$d/objects.csv" "${rest[@]}"
       labelled "$f/test.csv" "$out/$d/objects.csv" "${held[@]}"
-      step "train $d fold $b" "$f/model.yml" ccvfh-train -q "$f/train.csv" --seed "$seed" --jobs "$jobs" $(train_args "$d") \
+      step "train $d fold $b" "$f/model.yml" ccvfh-train -q "$f/train.csv" --seed "$seed" --jobs "$jobs" $(train_options "$d") \
         --expect-descriptor "$d" --output "$f/model.yml"
       step "evaluate $d fold $b" "$f/eval" ccvfh-eval -q classify --model "$f/model.yml" "$f/test.csv" --output "$f/eval"
       folds+=("$f/eval/predictions.csv")
@@ -173,11 +173,6 @@ finish() {
 
 descriptors=(cvfh color-cvfh)
 [[ -z ${SIZE_WEIGHT:-} ]] || descriptors+=(color-cvfh-size)
-# shellcheck disable=SC2086  # TRAIN_ARGS is words
-train_args() {
-  echo ${TRAIN_ARGS:-}
-  if [[ $1 == color-cvfh-size ]]; then echo --column-weights "500:502=$SIZE_WEIGHT"; fi
-}
 case ${PART:-all} in
   all) segment_frames; finish ;;
   segment) task_shard 1; segment_frames "$task_index" "$SHARDS" ;;

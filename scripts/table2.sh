@@ -34,7 +34,6 @@ descriptors=(cvfh color-cvfh)
 trainings=(cvfh color-cvfh color-cvfh-views)
 [[ -z ${MATCHED_CAPTURES:-} ]] || trainings+=(color-cvfh-matched)
 [[ -z ${SCENE_CUT_CAPTURES:-} ]] || { trainings+=(color-cvfh-size); descriptors+=(color-cvfh-size); }
-size_weight=${SIZE_WEIGHT:-10}
 training_descriptor() {
   case $1 in color-cvfh-size) echo "$1" ;; color-cvfh-*) echo color-cvfh ;; *) echo "$1" ;; esac
 }
@@ -45,11 +44,6 @@ training_captures() {
     color-cvfh-size) echo "$SCENE_CUT_CAPTURES" ;;
     *) echo "$train_dir" ;;
   esac
-}
-# shellcheck disable=SC2086  # TRAIN_ARGS is words
-train_args() {
-  echo ${TRAIN_ARGS:-}
-  if [[ $1 == color-cvfh-size ]]; then echo --column-weights "500:502=$size_weight"; fi
 }
 require_tools ccvfh-segment ccvfh-describe ccvfh-train ccvfh-eval ccvfh-dataset
 mkdir -p "$out/segments"
@@ -89,21 +83,13 @@ segment() {
       --method "$method" --seed "$seed" --output "$seg_out"
     mine=$(cat "$out/scenes.txt")
   fi
-  export -f match_scene step log die
-  export out scenes PIPELINE_NAME FORCE PATH
-  [[ -z $mine ]] || xargs -P "$jobs" -I{} bash -c 'match_scene "$1"' _ {} <<<"$mine"
-}
-match_scene() {
-  local pcd=$1 name
-  name=$(basename "$pcd" .pcd)
-  step "match $name" "$out/segments/$name.truth.csv" ccvfh-dataset -q label-segments "$out/segments/$name" \
-    --truth "$scenes/${name}_labels.pcd" --scene-json "$scenes/$name.json" --output "$out/segments/$name.truth.csv"
+  [[ -z $mine ]] || match_scenes <<<"$mine"
 }
 
 train() {
   local d=$1
   # shellcheck disable=SC2046  # the arguments are words
-  step "train $d" "$out/$d/model.yml" ccvfh-train "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" $(train_args "$d") \
+  step "train $d" "$out/$d/model.yml" ccvfh-train "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" $(train_options "$d") \
     --expect-descriptor "$(training_descriptor "$d")" --output "$out/$d/model.yml"
 }
 score_segmentation() {

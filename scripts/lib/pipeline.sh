@@ -93,3 +93,27 @@ describe_step() {
     step "$label" "$output" ccvfh-describe "$@" --descriptor "$d" --jobs "$jobs" --output "$output"
   fi
 }
+
+# train_options D: ccvfh-train's extra options for descriptor D: TRAIN_ARGS, and for color-cvfh-size
+# the weight of its three extent columns, SIZE_WEIGHT (default 10, what issue 14's validation
+# scenes chose; docs/scenes.md, "Size").
+# shellcheck disable=SC2086  # TRAIN_ARGS is words
+train_options() {
+  echo ${TRAIN_ARGS:-}
+  if [[ $1 == color-cvfh-size ]]; then echo --column-weights "500:502=${SIZE_WEIGHT:-10}"; fi
+}
+
+# match_scenes: each ccvfh-synth scene path on stdin (NAME.pcd beside NAME_labels.pcd and
+# NAME.json in $scenes) matched to its segments $out/segments/NAME, $jobs at a time, into
+# $out/segments/NAME.truth.csv. Nothing on stdin matches nothing.
+match_scene() {
+  local name
+  name=$(basename "$1" .pcd)
+  step "match $name" "$out/segments/$name.truth.csv" ccvfh-dataset -q label-segments "$out/segments/$name" \
+    --truth "$scenes/${name}_labels.pcd" --scene-json "$scenes/$name.json" --output "$out/segments/$name.truth.csv"
+}
+match_scenes() {
+  export -f match_scene step log die
+  export out scenes PIPELINE_NAME FORCE PATH
+  xargs -r -P "$jobs" -I{} bash -c 'match_scene "$1"' _ {}
+}
