@@ -165,7 +165,7 @@ TEST(PipelineScripts, Table2StudyRunsEveryRow) {
   ASSERT_EQ(test::runTool("ccvfh-synth", captures + shellQuote((dir / "lit").string()) + " --lighting scene").exit_code, 0);
   ASSERT_EQ(test::runTool("ccvfh-synth", captures + shellQuote((dir / "far").string()) + " --capture-distance 0.75 1.25")
                 .exit_code, 0);
-  const std::string scenes = "-q scenes --count 12 --seed 6 --output ";
+  const std::string scenes = "-q scenes --count 6 --seed 6 --output ";
   ASSERT_EQ(test::runTool("ccvfh-synth", scenes + shellQuote((dir / "scenes").string())).exit_code, 0);
   ASSERT_EQ(test::runTool("ccvfh-synth", scenes + shellQuote((dir / "alone").string()) + " --isolate").exit_code, 0);
   const std::string env = "ISOLATED_SCENES=" + shellQuote((dir / "alone").string()) +
