@@ -126,10 +126,11 @@ TEST(PipelineScripts, Table2PartsWithMoreShardsThanScenesWriteWhatTheWholeRunWri
               shellQuote((dir / "log").string()) + " 2>&1");
   };
   ASSERT_EQ(run("whole", ""), 0) << test::readText(dir / "log");
-  const int shards = 7;
+  // Four shards over three scenes: one shard (0) is empty, the case the test is named for.
+  const int shards = 4;
   for (int t = 0; t < shards; ++t) {
-    ASSERT_EQ(run("parts", "PART=segment SHARDS=7 TASK=" + std::to_string(t)), 0) << test::readText(dir / "log");
-    // Shard 0 of 7 over 3 scenes is empty: it segments nothing and matches nothing.
+    ASSERT_EQ(run("parts", "PART=segment SHARDS=4 TASK=" + std::to_string(t)), 0) << test::readText(dir / "log");
+    // Shard 0 of 4 over 3 scenes is empty: it segments nothing and matches nothing.
     if (t == 0) {
       EXPECT_EQ(test::readText(dir / "log").find("run  match"), std::string::npos) << test::readText(dir / "log");
     }
@@ -138,9 +139,9 @@ TEST(PipelineScripts, Table2PartsWithMoreShardsThanScenesWriteWhatTheWholeRunWri
   // three descriptors of the scene objects.
   for (const auto& [part, groups] : {std::pair<const char*, int>{"describe-train", 5}, {"describe-scenes", 3}})
     for (int t = 0; t < groups * shards; ++t)
-      ASSERT_EQ(run("parts", std::string("PART=") + part + " SHARDS=7 TASK=" + std::to_string(t)), 0)
+      ASSERT_EQ(run("parts", std::string("PART=") + part + " SHARDS=4 TASK=" + std::to_string(t)), 0)
           << test::readText(dir / "log");
-  ASSERT_EQ(run("parts", "PART=finish SHARDS=7"), 0) << test::readText(dir / "log");
+  ASSERT_EQ(run("parts", "PART=finish SHARDS=4"), 0) << test::readText(dir / "log");
   std::size_t compared = 0;
   for (const auto& e : fs::recursive_directory_iterator(dir / "whole" / "out")) {
     if (!e.is_regular_file() || e.path().extension() == ".step") continue;
