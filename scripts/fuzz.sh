@@ -38,7 +38,7 @@ findings=()
 for t in $targets; do
   echo "fuzz: $t for ${seconds}s (corpus fuzz/corpus/${t#fuzz_})" >&2
   if [[ "$(cat "$build/$t.status" 2>/dev/null)" != 0 ]]; then tail -40 "$build/$t.log"; findings+=("$t"); fi
-  grep -E 'stat::number_of_executed_units|Done' "$build/$t.log" | tail -2 >&2
+  grep -E 'stat::number_of_executed_units|Done' "$build/$t.log" | tail -2 >&2 || true  # a crash may end before the stats
 done
 if [[ ${#findings[@]} -gt 0 ]]; then
   echo "fuzz: findings in ${findings[*]} (inputs under $build/)" >&2
