@@ -17,6 +17,7 @@ cmake --build "$build" -j"$(nproc)" --target $targets || { echo "fuzz: the fuzz 
 # time of one. Their reports are printed in the targets' order once all have run.
 fuzz_one() {
   local t=$1 corpus=fuzz/corpus/${1#fuzz_} work
+  rm -f "$build/$t.status"  # a run stopped before its end leaves none: reported as a finding, never as a stale pass
   mkdir -p "$corpus"
   work=$(mktemp -d)
   # New inputs go to a scratch folder so the committed corpus stays small; crashes land in $build.
