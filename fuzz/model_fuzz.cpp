@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <unistd.h>
 
@@ -11,6 +12,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/tmp/ccvfh-fuzz-model-" + std::to_string(::getpid()) + ".yml";
+  // Removed at exit, so that fuzzing leaves nothing behind in /tmp.
+  static const int registered = std::atexit([] { std::remove(path.c_str()); });
+  (void)registered;
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) return 0;
   std::fwrite(data, 1, size, f);

@@ -12,6 +12,20 @@
 namespace ccvfh::test {
 namespace fs = std::filesystem;
 
+namespace {
+// The per-process parents of the scratch folders and of runTool's captures. They are removed when
+// the test program ends, but only if empty: a failed test's scratch folder is kept for reading.
+class ProcessTempDirs {
+ public:
+  ~ProcessTempDirs() {
+    std::error_code ec;
+    for (const char* prefix : {"ccvfh-test-", "ccvfh-run-"})
+      fs::remove(fs::temp_directory_path(ec) / (prefix + std::to_string(::getpid())), ec);
+  }
+};
+const ProcessTempDirs process_temp_dirs;
+}  // namespace
+
 ScratchDir::ScratchDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "scratch";
