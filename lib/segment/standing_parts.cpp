@@ -16,6 +16,18 @@ namespace {
 // table_1's mug and cap); 0.05 lies between.
 constexpr float kSameMaterialChroma = 0.05f;
 
+// The share of the part's pixels at most `cut` high that face up (within the cosine `up_cos`).
+float upShareBelow(const NormalImage& ni, const std::vector<int>& part, const std::vector<float>& height,
+                   const Eigen::Vector3f& up, float up_cos, float cut) {
+  std::size_t low = 0, facing_up = 0;
+  for (std::size_t k = 0; k < part.size(); ++k) {
+    if (height[k] > cut) continue;
+    ++low;
+    facing_up += ni.valid(part[k]) && ni.at(part[k]).dot(up) > up_cos;
+  }
+  return low ? static_cast<float>(facing_up) / static_cast<float>(low) : 0.0f;
+}
+
 }  // namespace
 
 std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
@@ -108,6 +120,13 @@ std::vector<std::vector<int>> splitStacks(const io::Cloud& cloud, const NormalIm
   constexpr float kMinCarrierHeight = 0.015f;
   constexpr float kMinCarrierThickness = 0.01f;
   constexpr float kAbove = 0.02f;            // the carried object must rise this far above h
+  // A flat carrier this thin (a book, a DVD case) shows mostly its top: at least kThinUpShare of
+  // the pixels up to its top face up (0.267-0.632 over the mOSD splits of carriers under 4.5 cm).
+  // A lower piece that is mostly steep wall is the lower band of one object's wall, cut at the
+  // height of a ledge it carries: a cap's crown above its brim (0.092-0.220 over the 66 cap
+  // splits of Washington table_1's frames 1-62). docs/segment.md, step 8.
+  constexpr float kThinCarrier = 0.045f;
+  constexpr float kThinUpShare = 0.24f;
   const float up_cos = std::cos(15.0f * static_cast<float>(M_PI) / 180.0f);
   const Eigen::Vector3f n = support.head<3>();
   std::vector<std::vector<int>> out;
@@ -145,7 +164,10 @@ std::vector<std::vector<int>> splitStacks(const io::Cloud& cloud, const NormalIm
         if (x > cut + kAbove) ++above;
         else if (x <= cut) ++below;
       }
-      if (above >= min_size && below >= min_size) { split = cut; break; }
+      if (above < min_size || below < min_size) continue;
+      if (cut - base < kThinCarrier && upShareBelow(ni, part, height, n, up_cos, cut) < kThinUpShare) continue;
+      split = cut;
+      break;
     }
     if (split < 0) { out.push_back(std::move(part)); continue; }
     std::vector<int> lower, upper;

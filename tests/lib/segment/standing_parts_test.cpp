@@ -61,19 +61,19 @@ TEST(StandingParts, EquallyTallObjectsOfTwoColoursStayApart) {
 // which pixels face up.
 using Carried = ccvfh::segment::testing::HandMadeFrame;
 
-Carried carried(float patch_height, float wall_base, float wall_top) {
-  constexpr int kCols = 30, kWallRows = 40, kPatchRows = 10, kFrontRows = 6;
-  constexpr int kRows = kWallRows + kPatchRows + kFrontRows;
-  Carried s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 1);
-  for (int v = 0; v < kRows; ++v)
+Carried carried(float patch_height, float wall_base, float wall_top, int patch_rows = 10) {
+  constexpr int kCols = 30, kWallRows = 40, kFrontRows = 6;
+  const int rows = kWallRows + patch_rows + kFrontRows;
+  Carried s = ccvfh::segment::testing::handMadeFrame(kCols, rows, 1);
+  for (int v = 0; v < rows; ++v)
     for (int u = 0; u < kCols; ++u) {
       float height = patch_height;
       Eigen::Vector3f normal(0, -1, 0);  // up: the support normal below
       if (v < kWallRows) {
         height = wall_top - (wall_top - wall_base) * static_cast<float>(v) / (kWallRows - 1);
         normal = Eigen::Vector3f(0, 0, -1);
-      } else if (v >= kWallRows + kPatchRows) {
-        const float t = static_cast<float>(v - kWallRows - kPatchRows) / (kFrontRows - 1);
+      } else if (v >= kWallRows + patch_rows) {
+        const float t = static_cast<float>(v - kWallRows - patch_rows) / (kFrontRows - 1);
         height = patch_height - (patch_height - 0.008f) * t;
         normal = Eigen::Vector3f(0, 0, -1);
       }
@@ -108,6 +108,20 @@ TEST(StandingParts, AnUpFacingPatchHalfACentimetreAboveThePartsBottomIsNoCarrier
   const Carried s = carried(0.013f, 0.013f, 0.08f);
   const auto split = ccvfh::segment::splitStacks(s.cloud, s.normals, s.parts, kSupport, 100);
   EXPECT_EQ(split.size(), 1u);
+}
+
+TEST(StandingParts, ALedgeBesideAWallThatReachesTheTableIsNoCarrier) {
+  // Washington table_1's caps: the brim, 3 cm up, beside the crown's wall, which goes down to the
+  // table. Up to the brim's height the part is mostly that wall (a fifth of its pixels face up),
+  // so the brim carries nothing and the cap stays whole.
+  const Carried s = carried(0.03f, 0.008f, 0.11f, 4);
+  const auto split = ccvfh::segment::splitStacks(s.cloud, s.normals, s.parts, kSupport, 100);
+  EXPECT_EQ(split.size(), 1u);
+  // The same ledge with a wall that stands on it (a box on a thin book, the book's top mostly
+  // hidden by the box) is still a carrier: what is under the ledge's height is the ledge and its
+  // front face.
+  const Carried book = carried(0.03f, 0.03f, 0.11f, 4);
+  EXPECT_EQ(ccvfh::segment::splitStacks(book.cloud, book.normals, book.parts, kSupport, 100).size(), 2u);
 }
 
 }  // namespace standing_parts_test
