@@ -81,12 +81,28 @@ std::vector<std::vector<int>> mergeOccludedParts(const io::Cloud& cloud, const N
   // 0.058 over Washington table_1; the two boxes joined on mOSD test57 and test58 differ by
   // 0.145-0.198. The threshold lies between (docs/segment.md, step 7).
   constexpr float kSameObjectChroma = 0.125f;
+  // The two ends of one surface hidden in its middle lie on the same scanlines, and across the
+  // nearer object the chord lies in both on a fair share of those: 0.164-0.653 of the rows and
+  // columns that cross both parts over every merge on mOSD learn and dev. A box and the clutter
+  // beside it, with a cap in front of the gap, are aligned by chance on a few of the many lines
+  // they share: 0.017-0.118 over every merge this step had made on Washington table_1's frames
+  // 1-62 (the cereal box joined to the robot arm's wires in frames 46-60). docs/segment.md, step 7.
+  constexpr float kMinVoteShare = 0.14f;
+  auto sharedLines = [&](const std::vector<int>& a, const std::vector<int>& b) {
+    std::vector<char> rows(static_cast<std::size_t>(h), 0), cols(static_cast<std::size_t>(w), 0);
+    for (int i : a) { rows[i / w] |= 1; cols[i % w] |= 1; }
+    for (int i : b) { rows[i / w] |= 2; cols[i % w] |= 2; }
+    return std::count(rows.begin(), rows.end(), 3) + std::count(cols.begin(), cols.end(), 3);
+  };
   UnionFind uf(parts.size());
-  for (const auto& [pair, count] : votes)  // colours only for the few pairs with enough votes
-    if (count >= kMinVotes &&
-        (meanChromaticity(cloud, parts[pair.first]) - meanChromaticity(cloud, parts[pair.second])).norm() <
-            kSameObjectChroma)
-      uf.unite(pair.first, pair.second);
+  for (const auto& [pair, count] : votes) {  // colours and lines only for the few pairs with enough votes
+    if (count < kMinVotes) continue;
+    const auto& a = parts[pair.first];
+    const auto& b = parts[pair.second];
+    if ((meanChromaticity(cloud, a) - meanChromaticity(cloud, b)).norm() >= kSameObjectChroma) continue;
+    if (static_cast<float>(count) < kMinVoteShare * static_cast<float>(sharedLines(a, b))) continue;
+    uf.unite(pair.first, pair.second);
+  }
   return joinParts(parts, uf);
 }
 

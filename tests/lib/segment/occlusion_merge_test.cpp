@@ -8,13 +8,14 @@
 
 namespace occlusion_merge_test {
 
-// A wall facing the camera 1 m away, 60 pixels wide and 20 high, with a nearer strip (0.8 m) over
+// A wall facing the camera 1 m away, 60 pixels wide and 20 (or `rows`) high, with a nearer strip (0.8 m) over
 // columns 20-39: parts 0 (columns 0-19) and 1 (columns 40-59) are what the strip leaves of it,
 // coplanar, so every row votes for joining them. The strip is in no part.
 using CutWall = ccvfh::segment::testing::HandMadeFrame;
 
-CutWall cutWall(std::uint8_t lr, std::uint8_t lg, std::uint8_t lb, std::uint8_t rr, std::uint8_t rg, std::uint8_t rb) {
-  constexpr int kCols = 60, kRows = 20;
+CutWall cutWall(std::uint8_t lr, std::uint8_t lg, std::uint8_t lb, std::uint8_t rr, std::uint8_t rg, std::uint8_t rb,
+                int kRows = 20) {
+  constexpr int kCols = 60;
   CutWall s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 2);
   for (int v = 0; v < kRows; ++v)
     for (int u = 0; u < kCols; ++u) {
@@ -47,6 +48,21 @@ TEST(OcclusionMerge, TwoBoxesOfOtherColoursBehindOneObjectStayApart) {
   const CutWall s = cutWall(220, 200, 40, 200, 40, 40);
   const auto merged = ccvfh::segment::mergeOccludedParts(s.cloud, s.normals, s.parts, {});
   EXPECT_EQ(merged.size(), 2u);
+}
+
+TEST(OcclusionMerge, EndsAlignedOnAFewOfTheirSharedRowsOnlyStayApart) {
+  // Washington table_1, frames 46-60: the cereal box and the robot arm's wires beside it, a cap in
+  // front of the gap, both of a grey mean colour. The wires face every way; the chord across the
+  // cap lies in both surfaces on 6 of the 60 rows they share, more than the minimum of votes but
+  // a tenth of the rows, as chance gives it.
+  CutWall s = cutWall(120, 110, 100, 120, 110, 100, 60);
+  for (int i : s.parts[1])
+    if (i / 60 >= 6) s.normals.normal[static_cast<std::size_t>(i)] = Eigen::Vector3f(0.7071f, 0, -0.7071f);
+  EXPECT_EQ(ccvfh::segment::mergeOccludedParts(s.cloud, s.normals, s.parts, {}).size(), 2u);
+  // Aligned on 12 of the 60 rows, a fifth, they are taken for one surface.
+  for (int i : s.parts[1])
+    if (i / 60 < 12) s.normals.normal[static_cast<std::size_t>(i)] = Eigen::Vector3f(0, 0, -1);
+  EXPECT_EQ(ccvfh::segment::mergeOccludedParts(s.cloud, s.normals, s.parts, {}).size(), 1u);
 }
 
 }  // namespace occlusion_merge_test
