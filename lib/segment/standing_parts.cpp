@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "segment/footprint_polygon.hpp"
 #include "segment/part_colour.hpp"
 #include "segment/part_union.hpp"
 
@@ -15,6 +16,10 @@ namespace {
 // while two objects that meet in the image differ by 0.074 (mOSD learn6) to 0.63 (Washington
 // table_1's mug and cap); 0.05 lies between.
 constexpr float kSameMaterialChroma = 0.05f;
+// An overhang (below): pixels along which the upper part is nearer, and how much of the lower part
+// its outline must cover seen from above; 5-20 pixels and 0.5-0.9 give the same figures.
+constexpr int kMinOverhang = 10;
+constexpr float kOverhangCover = 0.6f;
 
 // The share of the part's pixels at most `cut` high that face up (within the cosine `up_cos`).
 float upShareBelow(const NormalImage& ni, const std::vector<int>& part, const std::vector<float>& height,
@@ -26,6 +31,21 @@ float upShareBelow(const NormalImage& ni, const std::vector<int>& part, const st
     facing_up += ni.valid(part[k]) && ni.at(part[k]).dot(up) > up_cos;
   }
   return low ? static_cast<float>(facing_up) / static_cast<float>(low) : 0.0f;
+}
+
+// The share of `lower`'s points that lie, seen from above (in the plane of `up`), inside the
+// convex outline of `upper`'s.
+float coveredFromAbove(const io::Cloud& cloud, const Eigen::Vector3f& up, const std::vector<int>& upper,
+                       const std::vector<int>& lower) {
+  const Eigen::Vector3f e1 = up.unitOrthogonal(), e2 = up.cross(e1);
+  auto flat = [&](const std::vector<int>& part) {
+    std::vector<Eigen::Vector2f> q;
+    q.reserve(part.size());
+    for (int i : part) q.emplace_back(e1.dot(cloud[i].getVector3fMap()), e2.dot(cloud[i].getVector3fMap()));
+    return q;
+  };
+  const auto points = flat(lower);
+  return static_cast<float>(countCovered(points, convexHull(flat(upper)))) / static_cast<float>(points.size());
 }
 
 }  // namespace
@@ -58,6 +78,9 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
     top[k] = height[height.size() - 1 - q];
   }
   std::map<std::pair<int, int>, int> touching;
+  // Pixel pairs one above the other in the image: (upper part, lower part) when the upper pixel is
+  // nearer by more than the links' reach (2 cm), and any other vertical contact, by unordered pair.
+  std::map<std::pair<int, int>, int> overhangs, other_vertical;
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
       const int a = owner[v * w + u];
@@ -71,7 +94,11 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
       for (int d = 1; d <= 3; ++d) {
         const int down = v + d < h ? owner[(v + d) * w + u] : -1;
         if (down == a) break;
-        if (down >= 0) { ++touching[{std::min(a, down), std::max(a, down)}]; break; }
+        if (down < 0) continue;
+        ++touching[{std::min(a, down), std::max(a, down)}];
+        if (cloud[(v + d) * w + u].z - cloud[v * w + u].z > 0.02f) ++overhangs[{a, down}];
+        else ++other_vertical[{std::min(a, down), std::max(a, down)}];
+        break;
       }
     }
   UnionFind uf(parts.size());
@@ -104,6 +131,25 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
       continue;
     }
     if (!standing[pair.first] || !standing[pair.second]) continue;
+    // A flared rim hides the wall just under it from a camera above: the rim (with the inside) and
+    // the wall below meet in the image at a depth jump, the upper pixel nearer, and the rim's
+    // outline covers the wall seen from above (0.95-1 of it over the bowl of Washington table_1's
+    // frames 38-62). Two objects seen one over the other, a box leaning over another, are not
+    // under one another's outline (0-0.26 on mOSD and Washington). docs/segment.md, step 5.
+    bool overhang_joined = false;
+    for (const auto& [upper, lower] : {pair, std::make_pair(pair.second, pair.first)}) {
+      const auto over = overhangs.find({upper, lower});
+      const auto other = other_vertical.find(pair);
+      const int n_over = over == overhangs.end() ? 0 : over->second;
+      const int n_other = other == other_vertical.end() ? 0 : other->second;
+      if (n_over >= kMinOverhang && n_over >= 2 * n_other &&
+          coveredFromAbove(cloud, n, parts[upper], parts[lower]) >= kOverhangCover) {
+        uf.unite(pair.first, pair.second);
+        overhang_joined = true;
+        break;
+      }
+    }
+    if (overhang_joined) continue;
     // An open container's inside and outside end at the same rim (see the header for the caveat).
     if (std::abs(top[pair.first] - top[pair.second]) < 0.01f && count >= 20) uf.unite(pair.first, pair.second);
   }

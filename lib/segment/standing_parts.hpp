@@ -17,7 +17,11 @@ namespace ccvfh::segment {
 // when (a) both stand on the support plane (their lowest percentile is below `standing_height`)
 // and end at the same height (within 1 cm) along a boundary of at least 20 pixels: the inside and
 // the outside of one open container end at its rim. (a) is a heuristic; it wrongly joins two
-// equally tall objects of one colour, one behind the other, that touch in the image. (b) with
+// equally tall objects of one colour, one behind the other, that touch in the image. (a') both
+// stand and one overhangs the other: along at least 10 pixels the part above in the image is
+// nearer by more than 2 cm than the part under it (twice as often as any other vertical contact),
+// and its outline seen from above covers 60 % of the lower part's points: a flared rim and the
+// wall it hides. (b) with
 // `normals`: a part that does not stand on the table and has no up-facing surface (15 degrees) of
 // the part it touches just under its lowest points is not carried by it: nothing holds it up but
 // that part (a bottle's handle cut off at a depth jump), so it is joined to it. `creases` is
@@ -33,7 +37,8 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
 // what is at most h (plus noise) above the table and what is higher. h must be at least 1.5 cm
 // above the table and 1 cm above the part's own bottom (a lower object, a book lying flat
 // included, but not the inside bottom of a bowl). Applied again to the upper piece (a stack of
-// three).
+// three). A carrier less than 4.5 cm thick must show its top: at least 24 % of the part's pixels up
+// to h face up, or the part is the lower band of one object's wall beside a ledge (a cap's brim).
 std::vector<std::vector<int>> splitStacks(const io::Cloud& cloud, const NormalImage& normals,
                                           std::vector<std::vector<int>> parts, const Eigen::Vector4f& support,
                                           std::size_t min_size);

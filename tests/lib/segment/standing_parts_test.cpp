@@ -54,6 +54,45 @@ TEST(StandingParts, EquallyTallObjectsOfTwoColoursStayApart) {
   EXPECT_EQ(joined.size(), 2u);
 }
 
+// A flared bowl seen from above and in front, on a 20x30 grid: rows 0-14 are the rim and the
+// inside (part 0: the inside bottom 1.5 cm up in rows 0-4, 5 cm behind the rim; the rim 9 cm up in
+// rows 5-14, 1 m away), rows 15-29 the outer wall under the rim (part 1: 6 cm down to 1 cm up),
+// `wall_depth` away, deeper than the rim by more than a link's reach. Both stand, both are one
+// green, and their tops differ by 3 cm, so the same-rim rule does not join them.
+ccvfh::segment::testing::HandMadeFrame flaredBowl(float wall_depth) {
+  constexpr int kCols = 20, kRows = 30;
+  auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 2);
+  for (int v = 0; v < kRows; ++v)
+    for (int u = 0; u < kCols; ++u) {
+      auto& p = s.cloud[v * kCols + u];
+      float height = 0;
+      if (v < 5) { height = 0.015f; p.z = 1.05f; }
+      else if (v < 15) { height = 0.09f; p.z = 1.0f + 0.001f * static_cast<float>(v - 5); }
+      else { height = 0.06f - 0.05f * static_cast<float>(v - 15) / 14.0f; p.z = wall_depth; }
+      p.x = 0.005f * static_cast<float>(u) * (v < 15 ? 1.0f : 0.8f) + (v < 15 ? 0.0f : 0.01f);
+      p.y = -height;
+      p.r = 170; p.g = 220; p.b = 190;
+      s.parts[v < 15 ? 0 : 1].push_back(v * kCols + u);
+    }
+  return s;
+}
+
+TEST(StandingParts, AFlaredRimAndTheWallItHidesAreOneObject) {
+  // Washington table_1's bowl, frames 38-62: the wall under the rim lies within the rim's outline.
+  const auto s = flaredBowl(1.03f);
+  const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, kSupport, 0.032f);
+  ASSERT_EQ(joined.size(), 1u);
+  EXPECT_EQ(joined[0].size(), 600u);
+}
+
+TEST(StandingParts, APartSeenUnderAnotherButBeyondItsOutlineStaysApart) {
+  // The same contact in the image, but the lower part stands 10 cm behind the upper one's outline:
+  // an object seen below another that leans over it, not a wall hidden by its own rim.
+  const auto s = flaredBowl(1.15f);
+  const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, kSupport, 0.032f);
+  EXPECT_EQ(joined.size(), 2u);
+}
+
 // One part seen from the front on a 30-column grid, rows from the top: `wall_rows` of a wall facing
 // the camera rising from `wall_base` to `wall_top`, then `patch_rows` of an up-facing surface at
 // `patch_height`, then `front_rows` of the carrier's front face from 8 mm (the removed table band)
