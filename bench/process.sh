@@ -23,10 +23,13 @@ done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# median_ms RUNS CMD...: CMD gets the run number as its last argument (for a fresh output each run).
+# median_ms RUNS CMD...: CMD gets the run number as its last argument (for a fresh output each run;
+# "warm" for the uncounted first run).
 median_ms() {
   local n=$1 times=() start i
   shift
+  # One run first, not counted: the first start of a program reads its libraries from disk.
+  "$@" warm >/dev/null 2>&1 || { echo "process: failed: $*" >&2; exit 1; }
   for ((i = 0; i < n; i++)); do
     start=$(date +%s%N)
     "$@" "$i" >/dev/null 2>&1 || { echo "process: failed: $*" >&2; exit 1; }
@@ -40,6 +43,7 @@ ratio() { echo "scale=1; $2 / $1" | bc; }
 
 ours_segment() { "$bin/ccvfh-segment" -q "$frame" --output "$work/seg.$1"; }
 tutorial_segment() { "$base/pcl_tutorial_segment" "$frame" "$work/tut.$1"; }
+tutorial_full() { "$base/pcl_tutorial_segment" "$frame" "$work/tutf.$1" 0; }
 ours_describe() { "$bin/ccvfh-describe" -q "$banana" --output "$work/f.$1.csv"; }
 pcl_describe() { "$base/pcl_cvfh_describe" "$banana" "$work/p.$1.csv"; }
 ours_batch() { "$bin/ccvfh-segment" -q "$work"/scenes/scene_???.pcd --jobs 2 --output "$work/batch.$1"; }
@@ -51,6 +55,10 @@ tutorial_batch() {
 row step ccvfh_ms baseline_ms ratio
 a=$(median_ms "$runs" ours_segment); b=$(median_ms "$runs" tutorial_segment)
 row "segment one mOSD frame (learn0, 640x480)" "$a" "$b" "$(ratio "$a" "$b")x"
+# The same steps without the voxel grid, as issue 16 timed the tutorial (1,077 ms at 175ebce); ours
+# is timed again beside it, so that each ratio is of one stretch of the machine's time.
+a=$(median_ms "$runs" ours_segment); b=$(median_ms "$runs" tutorial_full)
+row "  the same, tutorial at full resolution" "$a" "$b" "$(ratio "$a" "$b")x"
 a=$(median_ms "$runs" ours_describe); b=$(median_ms "$runs" pcl_describe)
 row "describe the Washington banana (color-cvfh)" "$a" "$b" "$(ratio "$a" "$b")x"
 "$bin/ccvfh-synth" -q scenes --output "$work/scenes" --count 150 --seed 1 >/dev/null

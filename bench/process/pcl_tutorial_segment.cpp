@@ -4,8 +4,13 @@
 // a 1 cm voxel grid, RANSAC planes (2 cm, 100 iterations) removed while more than 30 % of the points
 // remain, then Euclidean clusters (2 cm, 100 to 25,000 points), each written as a PCD. The points
 // are XYZRGB and the files binary, as ccvfh-segment writes them, so both programs do the same I/O.
-//   pcl_tutorial_segment SCENE.pcd OUT_DIR
+// LEAF 0 skips the voxel grid: the same steps on the full-resolution frame (only its NaNs dropped,
+// which SACSegmentation cannot take), the pipeline bench/segment times in one process and the one
+// issue 16 timed as a program (1,077 ms at 175ebce).
+//   pcl_tutorial_segment SCENE.pcd OUT_DIR [LEAF]   (LEAF in metres, default 0.01)
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -24,18 +29,24 @@
 using Cloud = pcl::PointCloud<pcl::PointXYZRGB>;
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: pcl_tutorial_segment SCENE.pcd OUT_DIR\n");
+  if (argc != 3 && argc != 4) {
+    std::fprintf(stderr, "usage: pcl_tutorial_segment SCENE.pcd OUT_DIR [LEAF]\n");
     return 2;
   }
+  const float leaf = argc == 4 ? std::strtof(argv[3], nullptr) : 0.01f;
   Cloud::Ptr cloud(new Cloud);
   if (pcl::io::loadPCDFile(argv[1], *cloud) != 0) return 2;
 
   Cloud::Ptr filtered(new Cloud);
-  pcl::VoxelGrid<pcl::PointXYZRGB> grid;
-  grid.setInputCloud(cloud);
-  grid.setLeafSize(0.01f, 0.01f, 0.01f);
-  grid.filter(*filtered);
+  if (leaf > 0) {
+    pcl::VoxelGrid<pcl::PointXYZRGB> grid;
+    grid.setInputCloud(cloud);
+    grid.setLeafSize(leaf, leaf, leaf);
+    grid.filter(*filtered);
+  } else {
+    for (const auto& p : *cloud)
+      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) filtered->push_back(p);
+  }
 
   pcl::SACSegmentation<pcl::PointXYZRGB> sac;
   sac.setOptimizeCoefficients(true);
