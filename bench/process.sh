@@ -35,7 +35,8 @@ median_ms() {
     "$@" "$i" >/dev/null 2>&1 || { echo "process: failed: $*" >&2; exit 1; }
     times+=($(( ($(date +%s%N) - start) / 1000 )))
   done
-  local sorted=($(printf '%s\n' "${times[@]}" | sort -n))
+  local sorted
+  mapfile -t sorted < <(printf '%s\n' "${times[@]}" | sort -n)
   echo "scale=1; ${sorted[$((n / 2))]} / 1000" | bc
 }
 row() { printf '%-46s %11s %12s %8s\n' "$1" "$2" "$3" "$4"; }
