@@ -136,20 +136,18 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
     // outline covers the wall seen from above (0.95-1 of it over the bowl of Washington table_1's
     // frames 38-62). Two objects seen one over the other, a box leaning over another, are not
     // under one another's outline (0-0.26 on mOSD and Washington). docs/segment.md, step 5.
-    bool overhang_joined = false;
-    for (const auto& [upper, lower] : {pair, std::make_pair(pair.second, pair.first)}) {
+    const auto other = other_vertical.find(pair);
+    const int n_other = other == other_vertical.end() ? 0 : other->second;
+    auto overhangs_onto = [&](int upper, int lower) {
       const auto over = overhangs.find({upper, lower});
-      const auto other = other_vertical.find(pair);
       const int n_over = over == overhangs.end() ? 0 : over->second;
-      const int n_other = other == other_vertical.end() ? 0 : other->second;
-      if (n_over >= kMinOverhang && n_over >= 2 * n_other &&
-          coveredFromAbove(cloud, n, parts[upper], parts[lower]) >= kOverhangCover) {
-        uf.unite(pair.first, pair.second);
-        overhang_joined = true;
-        break;
-      }
+      return n_over >= kMinOverhang && n_over >= 2 * n_other &&
+             coveredFromAbove(cloud, n, parts[upper], parts[lower]) >= kOverhangCover;
+    };
+    if (overhangs_onto(pair.first, pair.second) || overhangs_onto(pair.second, pair.first)) {
+      uf.unite(pair.first, pair.second);
+      continue;
     }
-    if (overhang_joined) continue;
     // An open container's inside and outside end at the same rim (see the header for the caveat).
     if (std::abs(top[pair.first] - top[pair.second]) < 0.01f && count >= 20) uf.unite(pair.first, pair.second);
   }
