@@ -33,7 +33,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: pcl_tutorial_segment SCENE.pcd OUT_DIR [LEAF]\n");
     return 2;
   }
-  const float leaf = argc == 4 ? std::strtof(argv[3], nullptr) : 0.01f;
+  float leaf = 0.01f;
+  if (argc == 4) {
+    char* end = nullptr;
+    leaf = std::strtof(argv[3], &end);
+    if (end == argv[3] || *end != '\0' || !(leaf >= 0)) {
+      std::fprintf(stderr, "pcl_tutorial_segment: LEAF '%s' is not a size in metres (0 for no voxel grid)\n", argv[3]);
+      return 2;
+    }
+  }
   Cloud::Ptr cloud(new Cloud);
   if (pcl::io::loadPCDFile(argv[1], *cloud) != 0) return 2;
 
