@@ -145,8 +145,14 @@ endfunction()
 # process; every loop over points or rows is in lib/, built with the build type's flags. At -O3 a
 # tool's translation unit spends most of its 30 s generating code for CLI11's header-only parser,
 # at -O1 17 s; start-up moves by a millisecond or two at most (docs/conventions.md, "Building").
-# Debug builds keep -O0.
-set(CCVFH_TOOL_OPTIMISATION $<$<NOT:$<CONFIG:Debug>>:-O1>)
+# Debug builds keep -O0. Test programs are the same kind of code (calls, comparisons) and get the
+# same flags. Under the sanitizers the instrumented glue at -O1 took twice as long to compile as at
+# -O0 (a tool's batch 42 s against 22 s); lib/ keeps -O1 there, where the checks' run time goes.
+if(CCVFH_SANITIZE)
+  set(CCVFH_TOOL_OPTIMISATION -O0)
+else()
+  set(CCVFH_TOOL_OPTIMISATION $<$<NOT:$<CONFIG:Debug>>:-O1>)
+endif()
 function(ccvfh_tool name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
