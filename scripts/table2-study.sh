@@ -27,35 +27,54 @@ PART=segment SHARDS=1 TASK=0 "$root/scripts/table2.sh" "$train_dir" "$scenes" "$
 mapfile -t seg_dirs < <(sed -e "s#.*/#$out/scenes/segments/#" -e 's#\.pcd$##' "$out/scenes/scenes.txt")
 names=() metrics=()
 
+# Every row's descriptor is Color-CVFH or one of its two parts (cvfh: bins 192-499, color-hist:
+# 0-191), and many rows describe the same files with the same options (the views rows' scene
+# objects, the colour-weight rows, a descriptor and its parts). So each distinct set of inputs and
+# options is described once, as Color-CVFH with its parts from the same pass (--also-output: the
+# same files, byte for byte, as a run of each; docs/describe.md), into features/LABEL/, LABEL
+# being the first row that needed it. That is 21 describe runs instead of 52.
+# features VAR LABEL ARG...: VAR is set to the folder of ARG...'s (inputs and options) three tables.
+declare -A described=()
+features() {
+  local -n where=$1
+  local label=$2 key dir
+  shift 2
+  key=$(printf '%q ' "$@")
+  if [[ -z ${described[$key]:-} ]]; then
+    dir=$out/features/$label
+    mkdir -p "$dir"
+    step "$label: describe" "$dir/color-cvfh.csv" ccvfh-describe -q "$@" --descriptor color-cvfh \
+      --also-output "cvfh=$dir/cvfh.csv" --also-output "color-hist=$dir/color-hist.csv" --jobs "$jobs" \
+      --output "$dir/color-cvfh.csv"
+    described[$key]=$dir
+  fi
+  where=${described[$key]}
+}
+
 # row NAME DESCRIPTOR [DESCRIBE_ARG...]: trained on the captures, scored on the scene objects.
-# train_args: ccvfh-describe options for the captures only; fit_args: ccvfh-train options.
+# DESCRIPTOR: color-cvfh, cvfh or color-hist. train_args: ccvfh-describe options for the captures
+# only; fit_args: ccvfh-train options.
 train_args=() fit_args=()
 row() {
-  local name=$1 d=$2 dir=$out/$1
+  local name=$1 d=$2 dir=$out/$1 train objects
   shift 2
+  [[ $d == color-cvfh || $d == cvfh || $d == color-hist ]] || die "row $name: $d is not color-cvfh or one of its parts"
   mkdir -p "$dir"
-  step "$name: describe captures" "$dir/train.csv" ccvfh-describe -q "${captures:-$train_dir}/rgbd-dataset" --descriptor "$d" "$@" \
-    "${train_args[@]}" --jobs "$jobs" --output "$dir/train.csv"
-  step "$name: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
+  features train "$name-captures" "${captures:-$train_dir}/rgbd-dataset" "$@" "${train_args[@]}"
+  step "$name: train" "$dir/model.yml" ccvfh-train -q "$train/$d.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
     "${fit_args[@]}" --output "$dir/model.yml"
-  objects "$name" "$d" "$@"
-  score "$name" "$dir/model.yml" "${seg_dirs[@]}"
+  features objects "$name-scene-objects" "${seg_dirs[@]}" "$@"
+  score "$name" "$dir/model.yml" "$objects/$d.csv" "${seg_dirs[@]}"
 }
-# score NAME MODEL SEGMENTS_DIR...: NAME's scene objects (scene-objects.csv) labelled from those
+# score NAME MODEL OBJECTS_CSV SEGMENTS_DIR...: the scene objects of OBJECTS_CSV labelled from those
 # folders' truth and classified by MODEL; the row joins the study table.
 score() {
-  local name=$1 model=$2 dir=$out/$1
-  shift 2
-  step "$name: label" "$dir/test.csv" ccvfh-dataset -q relabel "$dir/scene-objects.csv" \
+  local name=$1 model=$2 objects=$3 dir=$out/$1
+  shift 3
+  step "$name: label" "$dir/test.csv" ccvfh-dataset -q relabel "$objects" \
     --truth "${@/%/.truth.csv}" --output "$dir/test.csv"
   step "$name: evaluate" "$dir/eval" ccvfh-eval -q classify --model "$model" "$dir/test.csv" --output "$dir/eval"
   names+=("$name") metrics+=("$dir/eval/metrics.json")
-}
-objects() {
-  local name=$1 d=$2 dir=$out/$1
-  shift 2
-  step "$name: describe scene objects" "$dir/scene-objects.csv" ccvfh-describe -q "${seg_dirs[@]}" --descriptor "$d" "$@" \
-    --jobs "$jobs" --output "$dir/scene-objects.csv"
 }
 
 # The paper's descriptor and its two parts.
@@ -85,12 +104,10 @@ train_args=() fit_args=()
 if [[ -n ${ISOLATED_SCENES:-} ]]; then
   PART=segment SHARDS=1 TASK=0 "$root/scripts/table2.sh" "$train_dir" "$ISOLATED_SCENES" "$out/isolated"
   mapfile -t iso_dirs < <(sed -e "s#.*/#$out/isolated/segments/#" -e 's#\.pcd$##' "$out/isolated/scenes.txt")
+  features iso_objects unoccluded-objects "${iso_dirs[@]}"
   for d in color-cvfh cvfh; do
-    dir=$out/$d-unoccluded
-    mkdir -p "$dir"
-    step "$d-unoccluded: describe objects" "$dir/scene-objects.csv" ccvfh-describe -q "${iso_dirs[@]}" --descriptor "$d" \
-      --jobs "$jobs" --output "$dir/scene-objects.csv"
-    score "$d-unoccluded" "$out/$d/model.yml" "${iso_dirs[@]}"
+    mkdir -p "$out/$d-unoccluded"
+    score "$d-unoccluded" "$out/$d/model.yml" "$iso_objects/$d.csv" "${iso_dirs[@]}"
   done
 fi
 # The light alone: captures rendered in the scenes' light, scored on the validation scenes.
@@ -116,9 +133,10 @@ even=() odd=()
 for i in "${!seg_dirs[@]}"; do
   if (( i % 2 == 0 )); then even+=("${seg_dirs[$i]}.truth.csv"); else odd+=("${seg_dirs[$i]}.truth.csv"); fi
 done
-step "scene-trained: label even scenes" "$dir/train.csv" ccvfh-dataset -q relabel "$out/color-cvfh/scene-objects.csv" \
+features objects color-cvfh-scene-objects "${seg_dirs[@]}"  # the color-cvfh row's, described already
+step "scene-trained: label even scenes" "$dir/train.csv" ccvfh-dataset -q relabel "$objects/color-cvfh.csv" \
   --truth "${even[@]}" --output "$dir/train.csv"
-step "scene-trained: label odd scenes" "$dir/test.csv" ccvfh-dataset -q relabel "$out/color-cvfh/scene-objects.csv" \
+step "scene-trained: label odd scenes" "$dir/test.csv" ccvfh-dataset -q relabel "$objects/color-cvfh.csv" \
   --truth "${odd[@]}" --output "$dir/test.csv"
 step "scene-trained: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
   --output "$dir/model.yml"
