@@ -32,7 +32,7 @@ names=() metrics=()
 # objects, the colour-weight rows, a descriptor and its parts). So each distinct set of inputs and
 # options is described once, as Color-CVFH with its parts from the same pass (--also-output: the
 # same files, byte for byte, as a run of each; docs/describe.md), into features/LABEL/, LABEL
-# being the first row that needed it. That is 21 describe runs instead of 52.
+# being the first row that needed it. With all three optional sets below: 21 describe runs, not 50.
 # features VAR LABEL ARG...: VAR is set to the folder of ARG...'s (inputs and options) three tables.
 declare -A described=()
 features() {
