@@ -93,11 +93,11 @@ truth_of() { local n; for n in "$@"; do printf '%s\n' "$out/segments/$n.truth.cs
 mapfile -t all_dirs < <(cut -d' ' -f1 "$out/frames.txt" | while read -r n; do seg_dirs "$n"; done)
 mapfile -t all_truth < <(cut -d' ' -f1 "$out/frames.txt" | while read -r n; do truth_of "$n"; done)
 
-# describe D: the matched objects' features (in a sharded part, slice $SHARD of them).
+# describe D: every segment's features, matched or not (in a sharded part, slice $SHARD of them):
+# the matched ones train and test the classes, all of them the end-to-end rows.
 describe() {
   mkdir -p "$out/$1"
-  describe_step "describe $1" "$out/$1/objects.csv" "$1" -q "${all_dirs[@]}" --matched "${all_truth[@]}" \
-    "${camera_args[@]}" ${DESCRIBE_ARGS:-}
+  describe_step "describe $1" "$out/$1/segments.csv" "$1" -q "${all_dirs[@]}" "${camera_args[@]}" ${DESCRIBE_ARGS:-}
 }
 
 finish() {
@@ -111,41 +111,93 @@ finish() {
   step "detection, training frames" "$out/detection-train.json" ccvfh-eval -q detection --boxes "$mat" "${train_dirs[@]}" \
     --output "$out/detection-train.json"
 
-  # labelled SET FEATURES FRAME...: the rows of FEATURES whose segment matched a box in one of the frames.
+  # labelled SET FEATURES FRAME...: the rows of FEATURES whose segment matched a box in one of the
+  # frames. every_segment: all of the frames' rows, the unmatched ones labelled unknown (the
+  # examples of a background class, and the rows an end-to-end run classifies).
   labelled() {
     local set=$1 features=$2 truth; shift 2
     mapfile -t truth < <(truth_of "$@")
     step "label $set" "$set" ccvfh-dataset -q relabel "$features" --truth "${truth[@]}" --output "$set"
   }
+  every_segment() {
+    local set=$1 features=$2 truth; shift 2
+    mapfile -t truth < <(truth_of "$@")
+    step "label $set" "$set" ccvfh-dataset -q relabel "$features" --truth "${truth[@]}" --unmatched-label unknown \
+      --output "$set"
+  }
+  # The end-to-end rows (docs/scenes.md, "Every segment"): known room (a model that also learnt the
+  # training frames' background as the class unknown, plus the novelty rejection), its baseline
+  # (that background class alone) and a room never seen (the objects' own model and the novelty
+  # rejection). end_to_end_models DIR FRAME...: DIR/model-background.yml beside DIR/model.yml.
+  end_to_end_models() {
+    local dir=$1; shift
+    every_segment "$dir/train-background.csv" "$out/$d/segments.csv" "$@"
+    step "train $d background ${dir#"$out/"}" "$dir/model-background.yml" ccvfh-train -q "$dir/train-background.csv" \
+      --seed "$seed" --jobs "$jobs" $(train_options "$d") --expect-descriptor "$d" --output "$dir/model-background.yml"
+  }
+  # end_to_end_classify DIR FRAME...: every segment of the frames classified by DIR's three
+  # models, into DIR/end-to-end{,-baseline,-open}/classify.
+  end_to_end_classify() {
+    local dir=$1; shift
+    every_segment "$dir/every-segment.csv" "$out/$d/segments.csv" "$@"
+    step "classify $d every segment ${dir#"$out/"}" "$dir/end-to-end/classify" ccvfh-eval -q classify \
+      --model "$dir/model-background.yml" "$dir/every-segment.csv" --output "$dir/end-to-end/classify"
+    step "classify $d every segment, baseline ${dir#"$out/"}" "$dir/end-to-end-baseline/classify" ccvfh-eval -q classify \
+      --model "$dir/model-background.yml" --reject-below 0 "$dir/every-segment.csv" \
+      --output "$dir/end-to-end-baseline/classify"
+    step "classify $d every segment, open ${dir#"$out/"}" "$dir/end-to-end-open/classify" ccvfh-eval -q classify \
+      --model "$dir/model.yml" "$dir/every-segment.csv" --output "$dir/end-to-end-open/classify"
+  }
+  # end_to_end_score DIR PREDICTION_DIR... -- FRAME...: the rows' predictions pooled and scored.
+  end_to_end_score() {
+    local dir=$1 row preds=() frames=(); shift
+    while [[ $1 != -- ]]; do preds+=("$1"); shift; done; shift
+    mapfile -t frames < <(seg_dirs "$@")
+    for row in end-to-end end-to-end-baseline end-to-end-open; do
+      step "score $d ${row} ${dir#"$out/"}" "$dir/$row/metrics.json" ccvfh-eval -q end-to-end "${frames[@]}" \
+        --boxes "$mat" --predictions "${preds[@]/%//$row/classify/predictions.csv}" --thresholds "$thresholds" \
+        --output "$dir/$row"
+    done
+  }
+  thresholds=0,0.005,0.01,0.02,0.03,0.05,0.075,0.1,0.15,0.2,0.3
 
   for d in "${descriptors[@]}"; do
     describe "$d"
-    labelled "$out/$d/train.csv" "$out/$d/objects.csv" "${train_frames[@]}"
+    labelled "$out/$d/train.csv" "$out/$d/segments.csv" "${train_frames[@]}"
     step "train $d" "$out/$d/model.yml" ccvfh-train -q "$out/$d/train.csv" --seed "$seed" --jobs "$jobs" $(train_options "$d") \
       --expect-descriptor "$d" --output "$out/$d/model.yml"
+    end_to_end_models "$out/$d" "${train_frames[@]}"
     if (( held_out )); then
-      labelled "$out/$d/test.csv" "$out/$d/objects.csv" "${test_frames[@]}"
-      step "evaluate $d" "$out/$d/eval" ccvfh-eval -q classify --model "$out/$d/model.yml" "$out/$d/test.csv" --output "$out/$d/eval"
+      labelled "$out/$d/test.csv" "$out/$d/segments.csv" "${test_frames[@]}"
+      # The classes of the matched objects: a closed set, as Tables I and II score them.
+      step "evaluate $d" "$out/$d/eval" ccvfh-eval -q classify --model "$out/$d/model.yml" --reject-below 0 \
+        "$out/$d/test.csv" --output "$out/$d/eval"
+      end_to_end_classify "$out/$d" "${test_frames[@]}"
+      end_to_end_score "$out/$d" "$out/$d" -- "${test_frames[@]}"
     fi
 
     # Blocked cross-validation on the training frames: consecutive frames see the table from almost
     # the same place, so a random split would test on near-copies of training views.
     (( cv_block > 0 )) || continue
-    folds=()
+    folds=() fold_dirs=()
     for (( b = 0; b * cv_block < ${#train_frames[@]}; b++ )); do
       held=("${train_frames[@]:b * cv_block:cv_block}")
       rest=("${train_frames[@]:0:b * cv_block}" "${train_frames[@]:(b + 1) * cv_block}")
       f="$out/$d/cv/fold$b"
       mkdir -p "$f"
-      labelled "$f/train.csv" "$out/$d/objects.csv" "${rest[@]}"
-      labelled "$f/test.csv" "$out/$d/objects.csv" "${held[@]}"
+      labelled "$f/train.csv" "$out/$d/segments.csv" "${rest[@]}"
+      labelled "$f/test.csv" "$out/$d/segments.csv" "${held[@]}"
       step "train $d fold $b" "$f/model.yml" ccvfh-train -q "$f/train.csv" --seed "$seed" --jobs "$jobs" $(train_options "$d") \
         --expect-descriptor "$d" --output "$f/model.yml"
-      step "evaluate $d fold $b" "$f/eval" ccvfh-eval -q classify --model "$f/model.yml" "$f/test.csv" --output "$f/eval"
-      folds+=("$f/eval/predictions.csv")
+      step "evaluate $d fold $b" "$f/eval" ccvfh-eval -q classify --model "$f/model.yml" --reject-below 0 "$f/test.csv" \
+        --output "$f/eval"
+      folds+=("$f/eval/predictions.csv") fold_dirs+=("$f")
+      end_to_end_models "$f" "${rest[@]}"
+      end_to_end_classify "$f" "${held[@]}"
     done
     step "score $d cross-validation" "$out/$d/cv/eval" ccvfh-eval -q score "${folds[@]}" --descriptor "$d" \
       --output "$out/$d/cv/eval"
+    end_to_end_score "$out/$d/cv" "${fold_dirs[@]}" -- "${train_frames[@]}"
   done
 
   if (( held_out )); then

@@ -9,18 +9,17 @@
 #include <set>
 #include <stdexcept>
 
-namespace ccvfh::evaluate {
-namespace {
+#include "io/feature_table.hpp"
 
-double ratio(std::size_t num, std::size_t den, const char* name, std::vector<std::string>& undefined) {
+namespace ccvfh::evaluate {
+
+double ratioOrZero(std::size_t num, std::size_t den, const char* name, std::vector<std::string>& undefined) {
   if (den == 0) {
     undefined.push_back(name);
     return 0.0;
   }
   return static_cast<double>(num) / static_cast<double>(den);
 }
-
-}  // namespace
 
 ClassificationMetrics scoreClassification(const std::vector<std::string>& model_classes,
                                           const std::vector<std::string>& truth,
@@ -39,7 +38,12 @@ ClassificationMetrics scoreClassification(const std::vector<std::string>& model_
   }
   const std::size_t k = m.classes.size();
   m.confusion.assign(k, std::vector<std::size_t>(k, 0));
+  std::vector<std::size_t> rejected(k, 0);
   for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (predicted[i] == io::kUnknownLabel) {
+      ++rejected[index.at(truth[i])];
+      continue;
+    }
     const auto p = index.find(predicted[i]);
     if (p == index.end() || p->second >= model_classes.size())
       throw std::logic_error("scoreClassification: prediction \"" + predicted[i] + "\" is not a model class");
@@ -51,7 +55,7 @@ ClassificationMetrics scoreClassification(const std::vector<std::string>& model_
     ClassScores s;
     s.name = m.classes[c];
     s.in_model = c < model_classes.size();
-    std::size_t row = 0, col = 0;
+    std::size_t row = s.rejected = rejected[c], col = 0;
     for (std::size_t j = 0; j < k; ++j) {
       row += m.confusion[c][j];
       col += m.confusion[j][c];
@@ -61,9 +65,9 @@ ClassificationMetrics scoreClassification(const std::vector<std::string>& model_
     s.fp = col - s.tp;
     s.tn = m.samples - s.tp - s.fn - s.fp;
     trace += s.tp;
-    s.recall = ratio(s.tp, s.tp + s.fn, "recall", s.undefined);
-    s.precision = ratio(s.tp, s.tp + s.fp, "precision", s.undefined);
-    s.accuracy = ratio(s.tp + s.tn, m.samples, "accuracy", s.undefined);
+    s.recall = ratioOrZero(s.tp, s.tp + s.fn, "recall", s.undefined);
+    s.precision = ratioOrZero(s.tp, s.tp + s.fp, "precision", s.undefined);
+    s.accuracy = ratioOrZero(s.tp + s.tn, m.samples, "accuracy", s.undefined);
     if (s.precision + s.recall > 0) {
       s.f1 = 2 * s.precision * s.recall / (s.precision + s.recall);
     } else {
@@ -96,10 +100,12 @@ nlohmann::json toJson(const ClassificationMetrics& m) {
   j["samples"] = m.samples;
   j["confusion"] = {{"rows", "true class"}, {"cols", "predicted class"}, {"matrix", m.confusion}};
   nlohmann::json per = nlohmann::json::array();
-  for (const auto& s : m.per_class)
+  for (const auto& s : m.per_class) {
     per.push_back({{"class", s.name}, {"in_model", s.in_model}, {"tp", s.tp}, {"fp", s.fp}, {"tn", s.tn},
                    {"fn", s.fn}, {"recall", s.recall}, {"precision", s.precision}, {"accuracy", s.accuracy},
                    {"f1", s.f1}, {"undefined", s.undefined}});
+    if (s.rejected) per.back()["rejected"] = s.rejected;
+  }
   j["per_class"] = per;
   j["macro"] = {{"recall", m.macro.recall}, {"precision", m.macro.precision}, {"accuracy", m.macro.accuracy},
                 {"f1", m.macro.f1}, {"classes", m.macro.classes}};

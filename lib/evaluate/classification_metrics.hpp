@@ -11,10 +11,14 @@
 
 namespace ccvfh::evaluate {
 
+// num / den, or 0 with `name` appended to `undefined` when den is 0.
+double ratioOrZero(std::size_t num, std::size_t den, const char* name, std::vector<std::string>& undefined);
+
 struct ClassScores {
   std::string name;
   bool in_model = true;  // false: a test label the model does not know (always wrong, see below)
   std::size_t tp = 0, fp = 0, tn = 0, fn = 0;
+  std::size_t rejected = 0;  // rows of this class called unknown (part of fn)
   double recall = 0, precision = 0, accuracy = 0, f1 = 0;
   std::vector<std::string> undefined;  // "recall", "precision", "f1" when their ratio was 0/0
 };
@@ -36,8 +40,10 @@ struct ClassificationMetrics {
 // `truth` and `predicted` hold one class name per labelled row. Predictions are always model
 // classes. A true label outside the model's classes is kept as its own class (appended, sorted):
 // its rows count as false negatives of that class and false positives of whatever was predicted,
-// so they lower the overall accuracy instead of disappearing. Throws std::logic_error on a
-// prediction outside `model_classes` or on sizes that differ.
+// so they lower the overall accuracy instead of disappearing. A prediction io::kUnknownLabel is a
+// rejection, no class: a false negative of the true class and nobody's false positive, outside
+// the confusion matrix. Throws std::logic_error on any other prediction outside `model_classes` or on sizes
+// that differ.
 ClassificationMetrics scoreClassification(const std::vector<std::string>& model_classes,
                                           const std::vector<std::string>& truth,
                                           const std::vector<std::string>& predicted);

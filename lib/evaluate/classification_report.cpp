@@ -52,10 +52,10 @@ std::optional<ClassificationMetrics> scoreReport(const ClassifyReport& r) {
 }
 
 std::string predictionsCsv(const ClassifyReport& r) {
-  std::string out = "id,label,predicted,score\n";
+  std::string out = "id,label,predicted,score,svm_class\n";
   for (const auto& row : r.rows)
-    out += io::csvField(row.id) + "," + io::csvField(row.label) + "," + io::csvField(row.predicted) + "," + shortest(row.score) +
-           "\n";
+    out += io::csvField(row.id) + "," + io::csvField(row.label) + "," + io::csvField(row.predicted) + "," +
+           shortest(row.score) + "," + io::csvField(row.svm_class) + "\n";
   return out;
 }
 

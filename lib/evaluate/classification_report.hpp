@@ -20,6 +20,9 @@ nlohmann::json fileIdentity(const std::filesystem::path& path);
 struct PredictionRow {
   std::string id, label, predicted;
   double score = 0;
+  // The SVM's class, also when `predicted` is unknown (rejected by the score, or the background
+  // class): what a lower threshold on the score would give.
+  std::string svm_class;
 };
 
 struct ClassifyReport {
@@ -34,6 +37,7 @@ struct ClassifyReport {
 // Scores the labelled rows (empty label: prediction only). Returns nullopt when no row is labelled.
 std::optional<ClassificationMetrics> scoreReport(const ClassifyReport& r);
 
+// id,label,predicted,score,svm_class
 std::string predictionsCsv(const ClassifyReport& r);
 nlohmann::json metricsJson(const ClassifyReport& r, const ClassificationMetrics& m);
 

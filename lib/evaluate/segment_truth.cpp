@@ -16,7 +16,7 @@ namespace ccvfh::evaluate {
 namespace fs = std::filesystem;
 
 std::vector<SegmentTruth> matchSegmentsToTruth(const fs::path& segments_dir, const fs::path& truth,
-                                               const fs::path& scene_json) {
+                                               const fs::path& scene_json, std::vector<std::string>* visible_classes) {
   const fs::path segments_file = segments_dir / "segments.json";
   const nlohmann::json seg = io::readJsonFile(segments_file);
   if (!seg.contains("input") || !seg["input"].is_object())
@@ -33,19 +33,25 @@ std::vector<SegmentTruth> matchSegmentsToTruth(const fs::path& segments_dir, con
 
   const auto score = scoreSegmentation(io::loadLabels(truth), io::loadLabels(segments_dir / "labels.pcd"),
                                        truth.string(), (segments_dir / "labels.pcd").string());
+  const auto class_of = [&](std::uint32_t k) -> const std::pair<std::string, std::string>& {
+    const auto it = classes.find(static_cast<int>(k));
+    if (it == classes.end())
+      throw io::InputError(scene_json, "has no object k = " + std::to_string(k) + " found in " + truth.string(),
+                           "the JSON and the label PCD belong to different scenes");
+    return it->second;
+  };
+  if (visible_classes)
+    for (const auto& [k, iou] : score.object_best_iou) visible_classes->push_back(class_of(k).first);
   std::vector<SegmentTruth> out;
   for (const auto& m : score.matches) {
     SegmentTruth t;
     t.id = scene_path + "#" + std::to_string(m.segment);
     t.iou = m.iou;
     if (m.truth_object && m.iou >= 0.5) {
-      const auto it = classes.find(static_cast<int>(*m.truth_object));
-      if (it == classes.end())
-        throw io::InputError(scene_json, "has no object k = " + std::to_string(*m.truth_object) + " found in " +
-                                             truth.string(), "the JSON and the label PCD belong to different scenes");
+      const auto& [cls, instance] = class_of(*m.truth_object);
       t.truth_object = static_cast<int>(*m.truth_object);
-      t.label = it->second.first;
-      t.instance = it->second.second;
+      t.label = cls;
+      t.instance = instance;
     }
     out.push_back(t);
   }
@@ -90,10 +96,11 @@ std::vector<SegmentTruth> readSegmentTruth(const fs::path& csv) {
   return out;
 }
 
-std::size_t relabelFeatures(io::FeatureTable& table, const std::vector<SegmentTruth>& truth) {
-  std::map<std::string, std::string> label_of;
+std::size_t relabelFeatures(io::FeatureTable& table, const std::vector<SegmentTruth>& truth,
+                            const std::string& unmatched_label) {
+  std::map<std::string, std::string> label_of;  // rows of other scenes are no rows of this truth
   for (const auto& t : truth)
-    if (!t.label.empty()) label_of[t.id] = t.label;
+    if (!t.label.empty() || !unmatched_label.empty()) label_of[t.id] = t.label.empty() ? unmatched_label : t.label;
   io::FeatureTable out;
   out.descriptor = table.descriptor;
   out.parameters = table.parameters;

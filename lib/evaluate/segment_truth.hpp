@@ -21,16 +21,22 @@ struct SegmentTruth {
 
 // `segments_dir` holds segments.json and labels.pcd (ccvfh-segment); `truth` is the scene's label
 // PCD; `scene_json` lists the truth objects with "k", "class", "instance" (ccvfh-synth's scene_NNN.json).
+// `visible_classes`, when given, receives the class of every truth object with points in the
+// label PCD, found or not (what an end-to-end score counts as labelled).
 std::vector<SegmentTruth> matchSegmentsToTruth(const std::filesystem::path& segments_dir,
                                                const std::filesystem::path& truth,
-                                               const std::filesystem::path& scene_json);
+                                               const std::filesystem::path& scene_json,
+                                               std::vector<std::string>* visible_classes = nullptr);
 
 // CSV with header id,label,instance,truth_object,iou (written atomically) and its reader.
 void writeSegmentTruth(const std::filesystem::path& csv, const std::vector<SegmentTruth>& rows);
 std::vector<SegmentTruth> readSegmentTruth(const std::filesystem::path& csv);
 
-// Sets each feature row's label from `truth` by id; rows without a matched truth object are dropped.
+// Sets each feature row's label from `truth` by id; rows without a matched truth object are dropped,
+// or, with `unmatched_label`, those of the truth's segments kept with it (io::kUnknownLabel: the
+// examples of a background class); rows of no segment in `truth` are always dropped.
 // Returns the number of rows dropped.
-std::size_t relabelFeatures(io::FeatureTable& table, const std::vector<SegmentTruth>& truth);
+std::size_t relabelFeatures(io::FeatureTable& table, const std::vector<SegmentTruth>& truth,
+                            const std::string& unmatched_label = "");
 
 }  // namespace ccvfh::evaluate

@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "io/feature_table.hpp"
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
 #include "io/math_constants.hpp"
@@ -286,7 +287,8 @@ json planGrasps(const std::vector<SegmentedScene>& scenes, const std::vector<Pre
 
   const PredictionIndex ix = indexPredictions(predictions);
   std::vector<bool> used(predictions.size(), false);
-  std::map<std::string, int> counts{{"planned", 0}, {"unreachable", 0}, {"no_place_pose", 0}, {"no_prediction", 0}};
+  std::map<std::string, int> counts{{"planned", 0},       {"unreachable", 0}, {"no_place_pose", 0},
+                                    {"no_prediction", 0}, {"unknown", 0}};
   Joints previous = robot.home;
   std::string previous_name = "home";
   json objects = json::array();
@@ -322,7 +324,12 @@ json planGrasps(const std::vector<SegmentedScene>& scenes, const std::vector<Pre
         o["label"] = pr.label;
         if (pr.score) o["score"] = *pr.score;
         const auto place = robot.place.find(pr.predicted);
-        if (place == robot.place.end()) {
+        if (pr.predicted == io::kUnknownLabel) {
+          // A robot that picks what it cannot name picks the window blinds (docs/grasp.md).
+          o["status"] = "unknown";
+          o["reason"] = "recognised as no known object" +
+                        (pr.score ? " (score " + std::to_string(*pr.score) + ")" : std::string()) + ": not planned";
+        } else if (place == robot.place.end()) {
           o["status"] = "no_place_pose";
           o["reason"] = "robot.json has no place pose for class \"" + pr.predicted + "\"";
         } else {

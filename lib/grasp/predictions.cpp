@@ -21,7 +21,7 @@ std::vector<Prediction> parsePredictions(const std::string& text, const std::str
   std::vector<Prediction> out;
   std::set<std::string> seen;
   int n = 0;
-  std::size_t columns = 0;
+  std::size_t columns = 0, svm_class = 0;  // 0: no svm_class column
   while (std::getline(in, line)) {
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -30,6 +30,8 @@ std::vector<Prediction> parsePredictions(const std::string& text, const std::str
           cells[2] != "predicted" || cells[3] != "score")
         fail(1, "the header is not id,label,predicted,score");
       columns = cells.size();
+      for (std::size_t c = 4; c < cells.size(); ++c)
+        if (cells[c] == "svm_class") svm_class = c;
       continue;
     }
     if (line.empty()) continue;
@@ -41,6 +43,7 @@ std::vector<Prediction> parsePredictions(const std::string& text, const std::str
     p.label = cells[1];
     p.predicted = cells[2];
     p.line = n;
+    if (svm_class) p.svm_class = cells[svm_class];
     if (p.id.empty()) fail(n, "empty id");
     if (p.predicted.empty()) fail(n, "empty predicted class");
     if (!cells[3].empty()) {

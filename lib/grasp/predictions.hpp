@@ -1,6 +1,7 @@
 #pragma once
 // predictions.csv from `ccvfh-eval classify`: header id,label,predicted,score (RFC 4180 quoting),
-// one row per classified object; id is "<segments.json input.path>#<object id>".
+// then svm_class and any further columns, one row per classified object; id is
+// "<segments.json input.path>#<object id>".
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@ namespace ccvfh::grasp {
 struct Prediction {
   std::string id, label, predicted;
   std::optional<double> score;  // empty cell: no score
+  std::string svm_class;        // the classifier's class before any rejection; empty: no such column
   int line = 0;                 // 1-based line in the file, for messages
 };
 

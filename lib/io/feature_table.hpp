@@ -10,6 +10,10 @@
 
 namespace ccvfh::io {
 
+// The label and prediction that mean "no known object": training rows so labelled teach a
+// background class, and a classifier that rejects a row predicts it (docs/learn.md, "Unknown").
+inline const std::string kUnknownLabel = "unknown";
+
 struct FeatureTable {
   std::string descriptor;          // e.g. "color-cvfh"; columns are <descriptor>_000 ...
   nlohmann::json parameters = nlohmann::json::object();  // everything that changes the numbers

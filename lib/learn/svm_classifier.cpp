@@ -112,7 +112,7 @@ void SvmClassifier::checkCompatible(const io::FeatureTable& t, const std::string
                          "describe the objects with the same settings as the training set");
 }
 
-std::vector<Prediction> SvmClassifier::predict(const io::FeatureTable& t) const {
+std::vector<Prediction> SvmClassifier::predict(const io::FeatureTable& t, double threshold) const {
   if (t.dimension != dimension) throw std::logic_error("SvmClassifier::predict: call checkCompatible first");
   std::vector<float> scaled;
   scaling.apply(t.values.data(), t.rows(), scaled);
@@ -125,8 +125,16 @@ std::vector<Prediction> SvmClassifier::predict(const io::FeatureTable& t) const 
   for (std::size_t r = 0; r < t.rows(); ++r) {
     out[r].predicted = static_cast<int>(std::lround(result.at<float>(static_cast<int>(r))));
     if (out[r].predicted < 0 || out[r].predicted >= k) throw std::runtime_error("SVM predicted an unknown class index");
-    const auto votes = oneAgainstOneVotes(*svm, x.ptr<float>(static_cast<int>(r)), k);
-    out[r].score = k > 1 ? double(votes[out[r].predicted]) / (k - 1) : 1.0;
+    const float* row = x.ptr<float>(static_cast<int>(r));
+    const auto votes = oneAgainstOneVotes(*svm, row, k);
+    out[r].votes = k > 1 ? double(votes[out[r].predicted]) / (k - 1) : 1.0;
+    if (classes[out[r].predicted] == io::kUnknownLabel) {
+      out[r].score = 0;
+      out[r].unknown = true;
+    } else {
+      out[r].score = novelty.empty() ? 1.0 : noveltyPValue(novelty, out[r].predicted, row);
+      out[r].unknown = out[r].score < threshold;
+    }
   }
   return out;
 }
@@ -298,6 +306,8 @@ SvmClassifier trainClassifier(const io::FeatureTable& t, const TrainOptions& o, 
   std::vector<float> all;
   m.scaling.apply(t.values.data(), t.rows(), all);
   m.svm = fitSvm(toMat(all, t.rows(), t.dimension), cv::Mat(y, true), o.kernel, m.c, m.gamma, m.class_weights);
+  m.novelty = learnNovelty(all, t.dimension, y, k, o.novelty, o.seed);
+  m.reject_below = o.reject_below;
   return m;
 }
 

@@ -14,6 +14,7 @@
 #include "io/feature_table.hpp"
 #include "io/progress.hpp"
 #include "learn/feature_scaling.hpp"
+#include "learn/novelty.hpp"
 #include "learn/train_options.hpp"
 
 namespace ccvfh::learn {
@@ -37,8 +38,12 @@ struct CrossValidation {
 };
 
 struct Prediction {
-  int predicted = -1;  // class index
-  double score = 0;    // share of the one-against-one votes won by `predicted` (1 = unanimous)
+  int predicted = -1;     // class index: the SVM's answer, kept when the row is rejected
+  double votes = 0;       // share of the one-against-one votes won by `predicted` (1 = unanimous)
+  // Novelty p-value for `predicted` (learn/novelty.hpp); 0 when `predicted` is the background
+  // class (io::kUnknownLabel), 1 for a model without novelty.
+  double score = 0;
+  bool unknown = false;   // the background class, or score below the rejection threshold
 };
 
 struct SvmClassifier {
@@ -54,13 +59,17 @@ struct SvmClassifier {
   std::string class_weights_mode = "auto";
   std::vector<double> class_weights;  // per class, as given to SVM::setClassWeights
   CrossValidation cross_validation;
+  NoveltyModel novelty;
+  double reject_below = 0;  // the default of predict(); TrainOptions::reject_below
   cv::Ptr<cv::ml::SVM> svm;
 
   // Throws io::InputError naming `file` unless `t` has this model's descriptor, dimension and
   // parameters: a model never predicts on features it was not trained for.
   void checkCompatible(const io::FeatureTable& t, const std::string& file) const;
-  // One prediction per row of `t` (call checkCompatible first).
-  std::vector<Prediction> predict(const io::FeatureTable& t) const;
+  // One prediction per row of `t` (call checkCompatible first); rows whose score is below
+  // `reject_below` (default: the model's own) are unknown.
+  std::vector<Prediction> predict(const io::FeatureTable& t) const { return predict(t, reject_below); }
+  std::vector<Prediction> predict(const io::FeatureTable& t, double reject_below) const;
 };
 
 // Checks the table (labels present, at least 2 classes, each with >= folds rows, expected

@@ -1,6 +1,7 @@
 // model.yml: OpenCV's own SVM node ("opencv_ml_svm", as SVM::save writes it) next to a "ccvfh"
 // node with everything needed to refuse wrong features and to reproduce the training, and a
 // checksum of the whole text as the ccvfh node's last key.
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <iterator>
@@ -15,7 +16,7 @@ namespace ccvfh::learn {
 namespace fs = std::filesystem;
 namespace {
 
-const char* const kFormat = "ccvfh-model/2";
+const char* const kFormat = "ccvfh-model/3";
 const std::string kJsonPrefix = "json:";
 // The checksum is FNV-1a over the file's bytes with its own 16 hex digits read as zeros, so it
 // is written in place after FileStorage has produced the text.
@@ -93,6 +94,18 @@ void saveClassifier(const fs::path& path, const SvmClassifier& m) {
     f << "{" << "C" << p.c << "gamma" << p.gamma << "gamma_factor" << p.gamma_factor;
     writeSeq(f, "fold_scores", p.fold_scores);
     f << "mean_score" << p.mean_score << "}";
+  }
+  f << "]";
+  f << "}";
+  f << "novelty" << "{";
+  f << "neighbours" << m.novelty.neighbours;
+  f << "reject_below" << m.reject_below;
+  f << "classes" << "[";
+  for (const ClassNovelty& n : m.novelty.classes) {
+    f << "{" << "reference"
+      << cv::Mat(static_cast<int>(n.rows), static_cast<int>(m.dimension), CV_32F, const_cast<float*>(n.reference.data()));
+    writeSeq(f, "calibration", n.calibration);
+    f << "}";
   }
   f << "]";
   f << "}";
@@ -237,6 +250,30 @@ SvmClassifier readClassifierFile(const fs::path& path) {
     p.mean_score = static_cast<double>(g["mean_score"]);
     m.cross_validation.grid.push_back(p);
   }
+  const cv::FileNode nov = c["novelty"];
+  checkMatrices(nov, path);
+  m.novelty.dimension = m.dimension;
+  m.novelty.neighbours = need<int>(nov, "neighbours", path);
+  m.reject_below = need<double>(nov, "reject_below", path);
+  for (const auto& n : nov["classes"]) {
+    ClassNovelty cn;
+    cv::Mat ref;
+    n["reference"] >> ref;
+    if (ref.type() != CV_32F || ref.cols != static_cast<int>(m.dimension) || ref.rows < 1)
+      throw io::InputError(path, "ccvfh/novelty holds a reference that is not rows of the model's dimension",
+                           "re-train the model with ccvfh-train");
+    cn.rows = static_cast<std::size_t>(ref.rows);
+    cn.reference.assign(ref.ptr<float>(0), ref.ptr<float>(0) + ref.total());
+    cn.calibration = readDoubles(n["calibration"]);
+    if (cn.calibration.empty() || !std::is_sorted(cn.calibration.begin(), cn.calibration.end()))
+      throw io::InputError(path, "ccvfh/novelty holds a calibration that is empty or unsorted",
+                           "re-train the model with ccvfh-train");
+    fitTail(cn);
+    m.novelty.classes.push_back(std::move(cn));
+  }
+  if (m.novelty.neighbours < 1 || m.novelty.classes.size() != m.classes.size())
+    throw io::InputError(path, "ccvfh/novelty does not hold one class per model class",
+                         "re-train the model with ccvfh-train");
   checkSvmNode(f["opencv_ml_svm"], path);
   checkMatrices(f["opencv_ml_svm"], path);
   m.svm = cv::Algorithm::read<cv::ml::SVM>(f["opencv_ml_svm"]);

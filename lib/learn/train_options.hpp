@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "learn/novelty.hpp"
+
 namespace ccvfh::learn {
 
 enum class Kernel { Rbf, Linear };
@@ -43,6 +45,12 @@ struct TrainOptions {
   ClassWeights class_weights = ClassWeights::Auto;  // n / (classes x n_c) per class
   std::vector<ColumnWeight> column_weights;            // none: every standardised column as it is
   int jobs = 1;                        // threads for the grid search; results do not depend on it
+  NoveltyOptions novelty;
+  // The model's default rejection: a row whose novelty p-value for its predicted class is below
+  // this is predicted unknown (0: never). Chosen by blocked cross-validation on real frames
+  // (docs/scenes.md, "Unknown").
+  double reject_below = kDefaultRejectBelow;
+  static constexpr double kDefaultRejectBelow = 0.05;
   // Refuse training data that differs from what the caller means to train on.
   std::optional<std::string> expect_descriptor;
   std::optional<std::size_t> expect_dimension;

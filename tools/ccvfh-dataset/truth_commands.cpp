@@ -30,13 +30,15 @@ DatasetCommand addLabelSegmentsCommand(CLI::App& parent) {
 }
 
 DatasetCommand addRelabelCommand(CLI::App& parent) {
-  struct Args { std::string features, output; std::vector<std::string> truth; };
+  struct Args { std::string features, output, unmatched; std::vector<std::string> truth; };
   auto a = std::make_shared<Args>();
   DatasetCommand c;
   c.app = parent.add_subcommand("relabel", "Label features of segmented objects with their true classes");
   c.app->add_option("FEATURES", a->features, "features.csv of segmented objects (ccvfh-describe)")->required();
   c.app->add_option("--truth", a->truth, "label-segments CSVs")->required();
   c.app->add_option("--output", a->output, "labelled features.csv (rows of unmatched segments are dropped)")->required();
+  c.app->add_option("--unmatched-label", a->unmatched,
+                    "keep the rows of unmatched segments with this label instead (unknown: a background class)");
   c.run = [a] {
     io::FeatureTable table = io::readFeatureTable(a->features);
     std::vector<evaluate::SegmentTruth> truth;
@@ -44,7 +46,7 @@ DatasetCommand addRelabelCommand(CLI::App& parent) {
       auto rows = evaluate::readSegmentTruth(f);
       truth.insert(truth.end(), rows.begin(), rows.end());
     }
-    const std::size_t dropped = evaluate::relabelFeatures(table, truth);
+    const std::size_t dropped = evaluate::relabelFeatures(table, truth, a->unmatched);
     if (dropped > 0) spdlog::warn("{}: {} rows without a matched truth object dropped", a->features, dropped);
     io::writeFeatureTable(a->output, table, {{"relabelled_from", a->features}});
     spdlog::info("{}: {} labelled rows", a->output, table.rows());

@@ -1,9 +1,12 @@
 // ccvfh-eval classify: model + features -> predictions.csv, metrics.json, table.md, confusion.png.
+#include <optional>
+
 #include <spdlog/spdlog.h>
 
 #include "eval_commands.hpp"
 #include "evaluate/classification_report.hpp"
 #include "io/feature_table.hpp"
+#include "io/input_error.hpp"
 #include "learn/svm_classifier.hpp"
 #include "parse_watchdog.hpp"
 #include "tool_runner.hpp"
@@ -13,6 +16,7 @@ namespace {
 
 struct ClassifyArgs {
   std::string model, features, output;
+  std::optional<double> reject_below;
 };
 
 int runClassify(const ClassifyArgs& a) {
@@ -22,7 +26,9 @@ int runClassify(const ClassifyArgs& a) {
   }();
   const io::FeatureTable table = io::readFeatureTable(a.features);
   model.checkCompatible(table, a.features);
-  const auto predictions = model.predict(table);
+  const double threshold = a.reject_below.value_or(model.reject_below);
+  if (!(threshold >= 0 && threshold <= 1)) throw io::InputError("--reject-below must be a p-value in [0, 1]");
+  const auto predictions = model.predict(table, threshold);
   evaluate::ClassifyReport r;
   r.descriptor = model.descriptor;
   r.dimension = model.dimension;
@@ -30,12 +36,17 @@ int runClassify(const ClassifyArgs& a) {
   r.inputs = {{"model", evaluate::fileIdentity(a.model)}, {"features", evaluate::fileIdentity(a.features)}};
   const auto& chosen = model.cross_validation.grid.at(model.cross_validation.chosen);
   r.model_summary = {{"kernel", learn::kernelName(model.kernel)}, {"C", model.c}, {"gamma", model.gamma},
-                     {"cross_validation_score", chosen.mean_score}};
-  std::size_t unlabelled = 0;
+                     {"cross_validation_score", chosen.mean_score}, {"reject_below", threshold}};
+  std::size_t unlabelled = 0, unknown = 0;
   for (std::size_t i = 0; i < table.rows(); ++i) {
-    r.rows.push_back({table.ids[i], table.labels[i], model.classes[predictions[i].predicted], predictions[i].score});
+    const auto& p = predictions[i];
+    r.rows.push_back({table.ids[i], table.labels[i], p.unknown ? io::kUnknownLabel : model.classes[p.predicted], p.score,
+                      model.classes[p.predicted]});
     unlabelled += table.labels[i].empty();
+    unknown += p.unknown;
   }
+  if (unknown) spdlog::info("{}: {} of {} rows are unknown (score below {:g}, or the background class)", a.features,
+                            unknown, table.rows(), threshold);
   const auto metrics = evaluate::scoreReport(r);
   if (!metrics)
     spdlog::warn("{}: no row is labelled; wrote predictions only, no metrics", a.features);
@@ -61,6 +72,9 @@ EvalCommand addClassifyCommand(CLI::App& parent) {
   c.app->add_option("FEATURES.csv", args->features, "Features of the test objects (labels optional)")->required();
   c.app->add_option("--output", args->output, "Folder for predictions.csv, metrics.json, table.md, confusion.png")
       ->required();
+  c.app->add_option("--reject-below", args->reject_below,
+                    "Predict unknown below this novelty p-value (the score column; default: the model's, set by "
+                    "ccvfh-train --reject-below; 0: a closed set, never unknown)");
   c.run = [args] { return runClassify(*args); };
   return c;
 }

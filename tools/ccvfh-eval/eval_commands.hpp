@@ -18,5 +18,6 @@ EvalCommand addCompareCommand(CLI::App& parent);       // compare_command.cpp
 EvalCommand addDetectionCommand(CLI::App& parent);     // detection_command.cpp
 EvalCommand addOverlayCommand(CLI::App& parent);       // overlay_command.cpp
 EvalCommand addScoreCommand(CLI::App& parent);         // score_command.cpp
+EvalCommand addEndToEndCommand(CLI::App& parent);      // end_to_end_command.cpp
 
 }  // namespace ccvfh::tools

@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
                                                 ccvfh::tools::addCompareCommand(app),
                                                 ccvfh::tools::addDetectionCommand(app),
                                                 ccvfh::tools::addOverlayCommand(app),
-                                                ccvfh::tools::addScoreCommand(app)};
+                                                ccvfh::tools::addScoreCommand(app),
+                                                ccvfh::tools::addEndToEndCommand(app)};
   return ccvfh::tools::runTool(app, argc, argv, [&] {
     for (const auto& c : commands)
       if (c.app->parsed()) return c.run();

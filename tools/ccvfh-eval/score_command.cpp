@@ -8,6 +8,7 @@
 #include "eval_commands.hpp"
 #include "evaluate/classification_report.hpp"
 #include "grasp/predictions.hpp"
+#include "io/feature_table.hpp"
 #include "io/input_error.hpp"
 #include "tool_runner.hpp"
 
@@ -31,8 +32,8 @@ EvalCommand addScoreCommand(CLI::App& parent) {
         if (!ids.insert(p.id).second)
           throw io::InputError(file, "line " + std::to_string(p.line) + ": object " + p.id + " is also in an earlier file",
                                "each object belongs to one fold");
-        r.rows.push_back({p.id, p.label, p.predicted, p.score.value_or(0.0)});
-        classes.insert(p.predicted);
+        r.rows.push_back({p.id, p.label, p.predicted, p.score.value_or(0.0), p.svm_class});
+        if (p.predicted != io::kUnknownLabel) classes.insert(p.predicted);  // a rejection, no class
       }
     }
     r.model_classes.assign(classes.begin(), classes.end());

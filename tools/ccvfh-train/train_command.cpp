@@ -64,6 +64,13 @@ void addTrainOptions(CLI::App& app, TrainFlags& f) {
                  "Color-CVFH's colour part in the kernel's distance");
   app.add_option("--jobs", opt.jobs, "Threads for the grid search (results do not depend on it)")
       ->capture_default_str();
+  app.add_option("--reject-below", opt.reject_below,
+                 "The model's default rejection: ccvfh-eval classify predicts unknown below this novelty p-value "
+                 "(0: never; rows labelled unknown train a background class)")->capture_default_str();
+  app.add_option("--novelty-neighbours", opt.novelty.neighbours, "k of the novelty score (mean distance to k nearest)")
+      ->capture_default_str();
+  app.add_option("--novelty-reference", opt.novelty.max_reference, "Training rows kept per class for the novelty score")
+      ->capture_default_str();
   app.add_option("--expect-descriptor", opt.expect_descriptor, "Refuse features of another descriptor");
   app.add_option("--expect-dimension", opt.expect_dimension, "Refuse features of another dimension");
   app.add_option("--expect-parameters", f.expect_parameters, "Refuse other descriptor parameters (JSON or @FILE)");

@@ -36,7 +36,7 @@ opencv_ml_svm:
              -1., -1.0812161886454451e-01, -9.8989079833779900e-02 ]
          index: [ 0, 1, 2, 3, 4, 5 ]
 ccvfh:
-   format: ccvfh-model/2
+   format: ccvfh-model/3
    descriptor: t
    dimension: 2
    parameters: "json:{}"
@@ -84,60 +84,34 @@ ccvfh:
                - 1.
                - 1.
             mean_score: 1.
+   novelty:
+      neighbours: 1
+      reject_below: 5.0000000000000003e-02
+      classes:
          -
-            C: 1.
-            gamma: 1.
-            gamma_factor: 2.
-            fold_scores:
-               - 1.
-               - 1.
-            mean_score: 1.
+            reference: !!opencv-matrix
+               rows: 4
+               cols: 2
+               dt: f
+               data: [ -1.09454095e+00, -1.09454095e+00, -8.95533442e-01,
+                   -1.09454095e+00, -1.09454095e+00, -8.95533442e-01,
+                   -8.95533442e-01, -8.95533442e-01 ]
+            calibration:
+               - 1.9900751113891602e-01
+               - 1.9900751113891602e-01
+               - 1.9900751113891602e-01
+               - 1.9900751113891602e-01
          -
-            C: 10.
-            gamma: 2.5000000000000000e-01
-            gamma_factor: 5.0000000000000000e-01
-            fold_scores:
-               - 1.
-               - 1.
-            mean_score: 1.
-         -
-            C: 10.
-            gamma: 5.0000000000000000e-01
-            gamma_factor: 1.
-            fold_scores:
-               - 1.
-               - 1.
-            mean_score: 1.
-         -
-            C: 10.
-            gamma: 1.
-            gamma_factor: 2.
-            fold_scores:
-               - 1.
-               - 1.
-            mean_score: 1.
-         -
-            C: 100.
-            gamma: 2.5000000000000000e-01
-            gamma_factor: 5.0000000000000000e-01
-            fold_scores:
-               - 1.
-               - 1.
-            mean_score: 1.
-         -
-            C: 100.
-            gamma: 5.0000000000000000e-01
-            gamma_factor: 1.
-            fold_scores:
-               - 1.
-               - 1.
-            mean_score: 1.
-         -
-            C: 100.
-            gamma: 1.
-            gamma_factor: 2.
-            fold_scores:
-               - 1.
-               - 1.
-            mean_score: 1.
-   content_checksum: "fnv1a64:2357e0bfe489d618"
+            reference: !!opencv-matrix
+               rows: 4
+               cols: 2
+               dt: f
+               data: [ 8.95533442e-01, 8.95533442e-01, 1.09454095e+00,
+                   8.95533442e-01, 8.95533442e-01, 1.09454095e+00,
+                   1.09454095e+00, 1.09454095e+00 ]
+            calibration:
+               - 1.9900751113891602e-01
+               - 1.9900751113891602e-01
+               - 1.9900751113891602e-01
+               - 1.9900751113891602e-01
+   content_checksum: "fnv1a64:680116343979267c"

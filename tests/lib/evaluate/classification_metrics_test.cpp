@@ -99,14 +99,17 @@ TEST(ClassificationReport, WritesAllFourFiles) {
   r.descriptor = "cvfh";
   r.dimension = 308;
   r.model_classes = {"apple", "lime"};
-  r.rows = {{"a,1.pcd", "apple", "apple", 1.0}, {"b.pcd", "lime", "apple", 1.0}, {"c.pcd", "", "lime", 1.0}};
+  r.rows = {{"a,1.pcd", "apple", "apple", 1.0, "apple"},
+            {"b.pcd", "lime", "apple", 1.0, "apple"},
+            {"c.pcd", "", "unknown", 0.25, "lime"}};
   r.inputs = {{"features", fileIdentity(dir / "f.csv")}};
   const auto m = scoreReport(r);
   ASSERT_TRUE(m);
   EXPECT_EQ(m->samples, 2u);
   writeClassifyOutputs(dir.path(), r, m);
   EXPECT_EQ(test::readText(dir / "predictions.csv"),
-            "id,label,predicted,score\n\"a,1.pcd\",apple,apple,1\nb.pcd,lime,apple,1\nc.pcd,,lime,1\n");
+            "id,label,predicted,score,svm_class\n\"a,1.pcd\",apple,apple,1,apple\nb.pcd,lime,apple,1,apple\n"
+            "c.pcd,,unknown,0.25,lime\n");
   const auto j = nlohmann::json::parse(test::readText(dir / "metrics.json"));
   EXPECT_EQ(j["unlabelled_rows"], 1);
   EXPECT_EQ(j["inputs"]["features"]["size"], 1);
@@ -117,6 +120,23 @@ TEST(ClassificationReport, WritesAllFourFiles) {
   EXPECT_GT(png.width, 0u);
   r.rows = {{"c.pcd", "", "lime", 1.0}};
   EXPECT_FALSE(scoreReport(r));
+}
+
+TEST(ClassificationMetrics, AnUnknownPredictionIsAFalseNegativeOfItsClassAndNobodysFalsePositive) {
+  const auto m = scoreClassification({"a", "b"}, {"a", "a", "b", "b"}, {"a", "unknown", "b", "unknown"});
+  EXPECT_EQ(m.samples, 4u);
+  EXPECT_EQ(m.confusion, (std::vector<std::vector<std::size_t>>{{1, 0}, {0, 1}}));
+  for (const auto& s : m.per_class) {
+    EXPECT_EQ(s.tp, 1u);
+    EXPECT_EQ(s.fn, 1u);
+    EXPECT_EQ(s.fp, 0u);
+    EXPECT_EQ(s.rejected, 1u);
+    EXPECT_DOUBLE_EQ(s.recall, 0.5);
+    EXPECT_DOUBLE_EQ(s.precision, 1.0);
+  }
+  EXPECT_EQ(m.macro.classes, 2u);  // unknown is no class of its own
+  EXPECT_DOUBLE_EQ(m.overall_accuracy, 0.5);
+  EXPECT_EQ(toJson(m)["per_class"][0]["rejected"], 1);
 }
 
 }  // namespace

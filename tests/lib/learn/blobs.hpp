@@ -4,6 +4,7 @@
 #include <string>
 
 #include "io/feature_table.hpp"
+#include "learn/train_options.hpp"
 
 namespace ccvfh::learn::testing {
 
@@ -23,6 +24,16 @@ inline io::FeatureTable blobs(int classes, int per_class, std::size_t dim, doubl
       t.addRow("obj" + std::to_string(c) + "_" + std::to_string(r), "class" + std::to_string(c), row);
     }
   return t;
+}
+
+// A grid of 2 x 2 points, 3 folds: enough to choose, quick to fit.
+inline TrainOptions smallGrid() {
+  TrainOptions o;
+  o.c_grid = {1, 10};
+  o.gamma_grid = {0.5, 1};
+  o.folds = 3;
+  o.seed = 5;
+  return o;
 }
 
 }  // namespace ccvfh::learn::testing

@@ -14,15 +14,8 @@
 namespace ccvfh::learn {
 namespace {
 using testing::blobs;
+using testing::smallGrid;
 
-TrainOptions smallGrid() {
-  TrainOptions o;
-  o.c_grid = {1, 10};
-  o.gamma_grid = {0.5, 1};
-  o.folds = 3;
-  o.seed = 5;
-  return o;
-}
 
 double accuracy(const SvmClassifier& m, const io::FeatureTable& t) {
   const auto p = m.predict(t);

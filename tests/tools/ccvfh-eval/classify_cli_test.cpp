@@ -33,7 +33,7 @@ TEST_F(CcvfhEvalClassify, WritesPredictionsMetricsTableAndImage) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"predictions.csv", "metrics.json", "table.md", "confusion.png"})
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
-  EXPECT_EQ(test::readText(dir / "out/predictions.csv").substr(0, 25), "id,label,predicted,score\n");
+  EXPECT_EQ(test::readText(dir / "out/predictions.csv").substr(0, 35), "id,label,predicted,score,svm_class\n");
   const auto m = nlohmann::json::parse(test::readText(dir / "out/metrics.json"));
   EXPECT_EQ(m["samples"], 30);
   EXPECT_GE(m["overall_accuracy"].get<double>(), 0.95);  // well separated blobs
