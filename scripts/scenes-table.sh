@@ -91,7 +91,6 @@ while read -r n png; do stem_of[$n]=$(basename "$png" .png); done < "$out/frames
 seg_dirs() { local n; for n in "$@"; do printf '%s\n' "$out/segments/all/${stem_of[$n]}"; done; }
 truth_of() { local n; for n in "$@"; do printf '%s\n' "$out/segments/$n.truth.csv"; done; }
 mapfile -t all_dirs < <(cut -d' ' -f1 "$out/frames.txt" | while read -r n; do seg_dirs "$n"; done)
-mapfile -t all_truth < <(cut -d' ' -f1 "$out/frames.txt" | while read -r n; do truth_of "$n"; done)
 
 # describe D: every segment's features, matched or not (in a sharded part, slice $SHARD of them):
 # the matched ones train and test the classes, all of them the end-to-end rows.
@@ -125,26 +124,24 @@ finish() {
     step "label $set" "$set" ccvfh-dataset -q relabel "$features" --truth "${truth[@]}" --unmatched-label unknown \
       --output "$set"
   }
-  # The end-to-end rows (docs/scenes.md, "Every segment"): known room (a model that also learnt the
-  # training frames' background as the class unknown, plus the novelty rejection), its baseline
-  # (that background class alone) and a room never seen (the objects' own model and the novelty
-  # rejection). end_to_end_models DIR FRAME...: DIR/model-background.yml beside DIR/model.yml.
+  # The end-to-end rows (docs/scenes.md, "Every segment"): (a) a known room, a model that also
+  # learnt the training frames' unmatched segments as the class unknown; (b) a room never seen,
+  # the objects' own model, whose novelty score rejects. Each with the model's default threshold;
+  # the curve in metrics.json scores the others (for (a): the novelty score on top of the
+  # background class). end_to_end_models DIR FRAME...: DIR/model-background.yml beside DIR/model.yml.
   end_to_end_models() {
     local dir=$1; shift
     every_segment "$dir/train-background.csv" "$out/$d/segments.csv" "$@"
     step "train $d background ${dir#"$out/"}" "$dir/model-background.yml" ccvfh-train -q "$dir/train-background.csv" \
       --seed "$seed" --jobs "$jobs" $(train_options "$d") --expect-descriptor "$d" --output "$dir/model-background.yml"
   }
-  # end_to_end_classify DIR FRAME...: every segment of the frames classified by DIR's three
-  # models, into DIR/end-to-end{,-baseline,-open}/classify.
+  # end_to_end_classify DIR FRAME...: every segment of the frames classified by DIR's two models,
+  # into DIR/end-to-end{,-open}/classify.
   end_to_end_classify() {
     local dir=$1; shift
     every_segment "$dir/every-segment.csv" "$out/$d/segments.csv" "$@"
     step "classify $d every segment ${dir#"$out/"}" "$dir/end-to-end/classify" ccvfh-eval -q classify \
       --model "$dir/model-background.yml" "$dir/every-segment.csv" --output "$dir/end-to-end/classify"
-    step "classify $d every segment, baseline ${dir#"$out/"}" "$dir/end-to-end-baseline/classify" ccvfh-eval -q classify \
-      --model "$dir/model-background.yml" --reject-below 0 "$dir/every-segment.csv" \
-      --output "$dir/end-to-end-baseline/classify"
     step "classify $d every segment, open ${dir#"$out/"}" "$dir/end-to-end-open/classify" ccvfh-eval -q classify \
       --model "$dir/model.yml" "$dir/every-segment.csv" --output "$dir/end-to-end-open/classify"
   }
@@ -153,13 +150,13 @@ finish() {
     local dir=$1 row preds=() frames=(); shift
     while [[ $1 != -- ]]; do preds+=("$1"); shift; done; shift
     mapfile -t frames < <(seg_dirs "$@")
-    for row in end-to-end end-to-end-baseline end-to-end-open; do
+    for row in end-to-end end-to-end-open; do
       step "score $d ${row} ${dir#"$out/"}" "$dir/$row/metrics.json" ccvfh-eval -q end-to-end "${frames[@]}" \
         --boxes "$mat" --predictions "${preds[@]/%//$row/classify/predictions.csv}" --thresholds "$thresholds" \
         --output "$dir/$row"
     done
   }
-  thresholds=0,0.005,0.01,0.02,0.03,0.05,0.075,0.1,0.15,0.2,0.3
+  thresholds=0,0.0001,0.0003,0.001,0.002,0.005,0.01,0.02,0.03,0.05,0.075,0.1,0.15,0.2,0.3
 
   for d in "${descriptors[@]}"; do
     describe "$d"

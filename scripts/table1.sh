@@ -74,9 +74,12 @@ fit() {
     --expect-descriptor "$d" --cell-scores "${parts[@]}" --output "$out/$d/model.yml"
   evaluate "$d"
 }
+# The paper's protocol is a closed set: every test cloud is an object of a class, so nothing is
+# rejected as unknown (--reject-below 0).
 evaluate() {
   local d=$1
-  step "evaluate $d" "$out/$d/eval" ccvfh-eval classify --model "$out/$d/model.yml" "$out/$d/test.csv" --output "$out/$d/eval"
+  step "evaluate $d" "$out/$d/eval" ccvfh-eval classify --model "$out/$d/model.yml" --reject-below 0 "$out/$d/test.csv" \
+    --output "$out/$d/eval"
 }
 compare() {
   step "compare" "$out/comparison" ccvfh-eval compare "$out/cvfh/eval/metrics.json" "$out/color-cvfh/eval/metrics.json" \

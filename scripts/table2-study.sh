@@ -73,7 +73,7 @@ score() {
   shift 3
   step "$name: label" "$dir/test.csv" ccvfh-dataset -q relabel "$objects" \
     --truth "${@/%/.truth.csv}" --output "$dir/test.csv"
-  step "$name: evaluate" "$dir/eval" ccvfh-eval -q classify --model "$model" "$dir/test.csv" --output "$dir/eval"
+  step "$name: evaluate" "$dir/eval" ccvfh-eval -q classify --model "$model" --reject-below 0 "$dir/test.csv" --output "$dir/eval"
   names+=("$name") metrics+=("$dir/eval/metrics.json")
 }
 
@@ -140,10 +140,10 @@ step "scene-trained: label odd scenes" "$dir/test.csv" ccvfh-dataset -q relabel 
   --truth "${odd[@]}" --output "$dir/test.csv"
 step "scene-trained: train" "$dir/model.yml" ccvfh-train -q "$dir/train.csv" --seed "$seed" --jobs "$jobs" ${TRAIN_ARGS:-} \
   --output "$dir/model.yml"
-step "scene-trained: evaluate" "$dir/eval" ccvfh-eval -q classify --model "$dir/model.yml" "$dir/test.csv" --output "$dir/eval"
+step "scene-trained: evaluate" "$dir/eval" ccvfh-eval -q classify --model "$dir/model.yml" --reject-below 0 "$dir/test.csv" --output "$dir/eval"
 # The captures' model on the same odd scenes, for a like-for-like pair.
 step "captures on odd scenes" "$out/color-cvfh/eval-odd" ccvfh-eval -q classify --model "$out/color-cvfh/model.yml" \
-  "$dir/test.csv" --output "$out/color-cvfh/eval-odd"
+  --reject-below 0 "$dir/test.csv" --output "$out/color-cvfh/eval-odd"
 names+=(captures-odd-scenes scene-trained-odd-scenes) metrics+=("$out/color-cvfh/eval-odd/metrics.json" "$dir/eval/metrics.json")
 
 step "study table" "$out/comparison" ccvfh-eval -q compare "${metrics[@]}" --names "$(IFS=,; echo "${names[*]}")" \

@@ -104,7 +104,9 @@ classify() {
   local d=$1
   step "label scene objects $d" "$out/$d/test.csv" ccvfh-dataset relabel "$out/$(training_descriptor "$d")/scene-objects.csv" \
     --truth "${seg_dirs[@]/%/.truth.csv}" --output "$out/$d/test.csv"
-  step "evaluate $d" "$out/$d/eval" ccvfh-eval classify --model "$out/$d/model.yml" "$out/$d/test.csv" --output "$out/$d/eval"
+  # The matched objects are a closed set, as the paper scores them: nothing is rejected.
+  step "evaluate $d" "$out/$d/eval" ccvfh-eval classify --model "$out/$d/model.yml" --reject-below 0 "$out/$d/test.csv" \
+    --output "$out/$d/eval"
 }
 compare() {
   local metrics=() names="CVFH,Color-CVFH,Color-CVFH + views"

@@ -9,6 +9,7 @@
 #include "io/bgr_raster.hpp"
 #include "io/content_hash.hpp"
 #include "io/csv.hpp"
+#include "io/feature_table.hpp"
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
 #include "io/png_codec.hpp"
@@ -43,7 +44,7 @@ nlohmann::json fileIdentity(const fs::path& path) {
 std::optional<ClassificationMetrics> scoreReport(const ClassifyReport& r) {
   std::vector<std::string> truth, predicted;
   for (const auto& row : r.rows)
-    if (!row.label.empty()) {
+    if (!row.label.empty() && row.label != io::kUnknownLabel) {
       truth.push_back(row.label);
       predicted.push_back(row.predicted);
     }

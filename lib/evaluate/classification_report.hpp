@@ -34,7 +34,8 @@ struct ClassifyReport {
   nlohmann::json model_summary = nlohmann::json::object();  // kernel, C, gamma, cv score
 };
 
-// Scores the labelled rows (empty label: prediction only). Returns nullopt when no row is labelled.
+// Scores the labelled rows (empty label: prediction only; io::kUnknownLabel: a background row, no
+// class to score; ccvfh-eval end-to-end counts it). Returns nullopt when no row is labelled.
 std::optional<ClassificationMetrics> scoreReport(const ClassifyReport& r);
 
 // id,label,predicted,score,svm_class

@@ -59,13 +59,15 @@ void NoveltyOptions::check() const {
   if (max_reference < 2) throw io::InputError("--novelty-reference must be at least 2");
 }
 
-NoveltyModel learnNovelty(const std::vector<float>& scaled, std::size_t dim, const std::vector<int>& y,
+NoveltyModel learnNovelty(const std::vector<float>& scaled, const FeatureScaling& scaling, const std::vector<int>& y,
                           int class_count, const NoveltyOptions& o, std::uint64_t seed) {
   o.check();
+  const std::size_t dim = scaling.dimension();
   if (scaled.size() != y.size() * dim) throw std::logic_error("learnNovelty: rows and labels differ");
   NoveltyModel m;
   m.dimension = dim;
   m.neighbours = o.neighbours;
+  m.scaling = scaling;
   m.classes.resize(static_cast<std::size_t>(class_count));
   std::mt19937_64 rng(seed);
   for (int c = 0; c < class_count; ++c) {

@@ -7,7 +7,8 @@
 // vote; the distance to the class's own examples tells them apart.
 //
 // The nonconformity of a row for class c is the mean Euclidean distance, in the model's scaled
-// feature space (the space the RBF kernel measures), to its k nearest reference rows of c. The
+// feature space (the space the RBF kernel measures, standardised on the known classes' rows
+// only, so that a background class does not change it), to its k nearest reference rows of c. The
 // class's calibration is the same number for each of its training rows, leaving the row itself
 // out. The score is the tail probability of a row's nonconformity under a log-normal law fitted
 // to the class's calibration: the chance that an object of the class, drawn as the training ones
@@ -21,6 +22,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "learn/feature_scaling.hpp"
+
 namespace ccvfh::learn {
 
 struct ClassNovelty {
@@ -33,6 +36,7 @@ struct ClassNovelty {
 struct NoveltyModel {
   std::size_t dimension = 0;
   int neighbours = 1;
+  FeatureScaling scaling;             // of the rows before they are measured
   std::vector<ClassNovelty> classes;  // model class order; empty: a model without it
   bool empty() const { return classes.empty(); }
 };
@@ -47,14 +51,14 @@ struct NoveltyOptions {
   void check() const;  // throws io::InputError naming the option
 };
 
-// `scaled` is rows x dimension, row-major; `y` the class index of each row.
-NoveltyModel learnNovelty(const std::vector<float>& scaled, std::size_t dimension, const std::vector<int>& y,
+// `scaled` is rows x dimension, row-major, scaled by `scaling`; `y` the class index of each row.
+NoveltyModel learnNovelty(const std::vector<float>& scaled, const FeatureScaling& scaling, const std::vector<int>& y,
                           int class_count, const NoveltyOptions& options, std::uint64_t seed);
 
 // Fits log_mean and log_sd to the calibration (after reading a model file, say).
 void fitTail(ClassNovelty& c);
 
-// The score of `row` (scaled) for class `c`, in [0, 1]: 1 - Phi((ln a - log_mean) / log_sd).
+// The score of `row` (scaled by m.scaling) for class `c`, in [0, 1]: 1 - Phi((ln a - log_mean) / log_sd).
 double noveltyPValue(const NoveltyModel& m, int c, const float* row);
 
 }  // namespace ccvfh::learn

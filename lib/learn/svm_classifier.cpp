@@ -119,6 +119,8 @@ std::vector<Prediction> SvmClassifier::predict(const io::FeatureTable& t, double
   std::vector<Prediction> out(t.rows());
   if (t.rows() == 0) return out;
   const cv::Mat x = toMat(scaled, t.rows(), dimension);
+  std::vector<float> for_novelty;
+  if (!novelty.empty()) novelty.scaling.apply(t.values.data(), t.rows(), for_novelty);
   cv::Mat result;
   svm->predict(x, result);
   const int k = static_cast<int>(classes.size());
@@ -132,7 +134,7 @@ std::vector<Prediction> SvmClassifier::predict(const io::FeatureTable& t, double
       out[r].score = 0;
       out[r].unknown = true;
     } else {
-      out[r].score = novelty.empty() ? 1.0 : noveltyPValue(novelty, out[r].predicted, row);
+      out[r].score = novelty.empty() ? 1.0 : noveltyPValue(novelty, out[r].predicted, for_novelty.data() + r * dimension);
       out[r].unknown = out[r].score < threshold;
     }
   }
@@ -306,8 +308,16 @@ SvmClassifier trainClassifier(const io::FeatureTable& t, const TrainOptions& o, 
   std::vector<float> all;
   m.scaling.apply(t.values.data(), t.rows(), all);
   m.svm = fitSvm(toMat(all, t.rows(), t.dimension), cv::Mat(y, true), o.kernel, m.c, m.gamma, m.class_weights);
-  m.novelty = learnNovelty(all, t.dimension, y, k, o.novelty, o.seed);
-  m.reject_below = o.reject_below;
+  // The novelty's space is standardised on the known classes' rows: the background class's
+  // spread would otherwise reweigh the bins that tell the objects apart.
+  std::vector<bool> known(t.rows());
+  for (std::size_t i = 0; i < t.rows(); ++i) known[i] = t.labels[i] != io::kUnknownLabel;
+  const io::FeatureTable objects = selectRows(t, known, true);
+  const FeatureScaling novelty_scaling = weighted(FeatureScaling::learn(objects.values.data(), objects.rows(), t.dimension), o);
+  std::vector<float> for_novelty;
+  novelty_scaling.apply(t.values.data(), t.rows(), for_novelty);
+  m.novelty = learnNovelty(for_novelty, novelty_scaling, y, k, o.novelty, o.seed);
+  m.reject_below = o.reject_below.value_or(objects.rows() < t.rows() ? 0.0 : TrainOptions::kRejectBelow);
   return m;
 }
 

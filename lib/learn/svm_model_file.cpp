@@ -99,6 +99,10 @@ void saveClassifier(const fs::path& path, const SvmClassifier& m) {
   f << "}";
   f << "novelty" << "{";
   f << "neighbours" << m.novelty.neighbours;
+  f << "scaling" << "{" << "method" << "standardise";
+  writeSeq(f, "mean", m.novelty.scaling.mean);
+  writeSeq(f, "scale", m.novelty.scaling.scale);
+  f << "}";
   f << "reject_below" << m.reject_below;
   f << "classes" << "[";
   for (const ClassNovelty& n : m.novelty.classes) {
@@ -254,6 +258,8 @@ SvmClassifier readClassifierFile(const fs::path& path) {
   checkMatrices(nov, path);
   m.novelty.dimension = m.dimension;
   m.novelty.neighbours = need<int>(nov, "neighbours", path);
+  m.novelty.scaling.mean = readDoubles(nov["scaling"]["mean"]);
+  m.novelty.scaling.scale = readDoubles(nov["scaling"]["scale"]);
   m.reject_below = need<double>(nov, "reject_below", path);
   for (const auto& n : nov["classes"]) {
     ClassNovelty cn;
@@ -271,7 +277,8 @@ SvmClassifier readClassifierFile(const fs::path& path) {
     fitTail(cn);
     m.novelty.classes.push_back(std::move(cn));
   }
-  if (m.novelty.neighbours < 1 || m.novelty.classes.size() != m.classes.size())
+  if (m.novelty.neighbours < 1 || m.novelty.classes.size() != m.classes.size() ||
+      m.novelty.scaling.mean.size() != m.dimension || m.novelty.scaling.scale.size() != m.dimension)
     throw io::InputError(path, "ccvfh/novelty does not hold one class per model class",
                          "re-train the model with ccvfh-train");
   checkSvmNode(f["opencv_ml_svm"], path);

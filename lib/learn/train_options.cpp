@@ -57,7 +57,8 @@ void TrainOptions::check() const {
     if (!std::isfinite(c.weight) || c.weight <= 0) throw io::InputError("--column-weights: weights must be finite and > 0");
   }
   novelty.check();
-  if (!(reject_below >= 0 && reject_below <= 1)) throw io::InputError("--reject-below must be a p-value in [0, 1]");
+  if (reject_below && !(*reject_below >= 0 && *reject_below <= 1))
+    throw io::InputError("--reject-below must be a score in [0, 1]");
   if (expect_dimension && *expect_dimension == 0) throw io::InputError("--expect-dimension must be > 0");
   if (expect_parameters && !expect_parameters->is_object())
     throw io::InputError("--expect-parameters must be a JSON object");

@@ -46,11 +46,13 @@ struct TrainOptions {
   std::vector<ColumnWeight> column_weights;            // none: every standardised column as it is
   int jobs = 1;                        // threads for the grid search; results do not depend on it
   NoveltyOptions novelty;
-  // The model's default rejection: a row whose novelty p-value for its predicted class is below
-  // this is predicted unknown (0: never). Chosen by blocked cross-validation on real frames
-  // (docs/scenes.md, "Unknown").
-  double reject_below = kDefaultRejectBelow;
-  static constexpr double kDefaultRejectBelow = 0.05;
+  // The model's default rejection: a row whose novelty score for its predicted class is below
+  // this is predicted unknown (0: never). Unset: kRejectBelow, or 0 when rows labelled unknown
+  // train a background class. Both chosen by blocked cross-validation on real frames
+  // (docs/scenes.md, "Every segment"): on a room it has examples of, the background class alone
+  // scored best, and the novelty score on top of it only cost recall at every threshold tried.
+  std::optional<double> reject_below;
+  static constexpr double kRejectBelow = 0.01;
   // Refuse training data that differs from what the caller means to train on.
   std::optional<std::string> expect_descriptor;
   std::optional<std::size_t> expect_dimension;

@@ -27,7 +27,7 @@ int runClassify(const ClassifyArgs& a) {
   const io::FeatureTable table = io::readFeatureTable(a.features);
   model.checkCompatible(table, a.features);
   const double threshold = a.reject_below.value_or(model.reject_below);
-  if (!(threshold >= 0 && threshold <= 1)) throw io::InputError("--reject-below must be a p-value in [0, 1]");
+  if (!(threshold >= 0 && threshold <= 1)) throw io::InputError("--reject-below must be a score in [0, 1]");
   const auto predictions = model.predict(table, threshold);
   evaluate::ClassifyReport r;
   r.descriptor = model.descriptor;
@@ -42,7 +42,7 @@ int runClassify(const ClassifyArgs& a) {
     const auto& p = predictions[i];
     r.rows.push_back({table.ids[i], table.labels[i], p.unknown ? io::kUnknownLabel : model.classes[p.predicted], p.score,
                       model.classes[p.predicted]});
-    unlabelled += table.labels[i].empty();
+    unlabelled += table.labels[i].empty() || table.labels[i] == io::kUnknownLabel;
     unknown += p.unknown;
   }
   if (unknown) spdlog::info("{}: {} of {} rows are unknown (score below {:g}, or the background class)", a.features,
@@ -51,7 +51,8 @@ int runClassify(const ClassifyArgs& a) {
   if (!metrics)
     spdlog::warn("{}: no row is labelled; wrote predictions only, no metrics", a.features);
   else if (unlabelled)
-    spdlog::warn("{}: {} unlabelled rows are predicted but not scored", a.features, unlabelled);
+    spdlog::info("{}: {} rows without a class (unlabelled or unknown) are predicted but not scored", a.features,
+                 unlabelled);
   if (metrics && metrics->classes.size() > model.classes.size())
     spdlog::warn("{}: {} test labels are not model classes; their rows count as errors", a.features,
                  metrics->classes.size() - model.classes.size());
@@ -73,7 +74,7 @@ EvalCommand addClassifyCommand(CLI::App& parent) {
   c.app->add_option("--output", args->output, "Folder for predictions.csv, metrics.json, table.md, confusion.png")
       ->required();
   c.app->add_option("--reject-below", args->reject_below,
-                    "Predict unknown below this novelty p-value (the score column; default: the model's, set by "
+                    "Predict unknown below this novelty score (the score column; default: the model's, set by "
                     "ccvfh-train --reject-below; 0: a closed set, never unknown)");
   c.run = [args] { return runClassify(*args); };
   return c;

@@ -65,8 +65,8 @@ void addTrainOptions(CLI::App& app, TrainFlags& f) {
   app.add_option("--jobs", opt.jobs, "Threads for the grid search (results do not depend on it)")
       ->capture_default_str();
   app.add_option("--reject-below", opt.reject_below,
-                 "The model's default rejection: ccvfh-eval classify predicts unknown below this novelty p-value "
-                 "(0: never; rows labelled unknown train a background class)")->capture_default_str();
+                 "The model's default rejection: ccvfh-eval classify predicts unknown below this novelty score "
+                 "(0: never; default 0.01, or 0 when rows labelled unknown train a background class)");
   app.add_option("--novelty-neighbours", opt.novelty.neighbours, "k of the novelty score (mean distance to k nearest)")
       ->capture_default_str();
   app.add_option("--novelty-reference", opt.novelty.max_reference, "Training rows kept per class for the novelty score")

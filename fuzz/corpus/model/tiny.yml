@@ -86,7 +86,15 @@ ccvfh:
             mean_score: 1.
    novelty:
       neighbours: 1
-      reject_below: 5.0000000000000003e-02
+      scaling:
+         method: standardise
+         mean:
+            - 5.5000000633299351e-01
+            - 5.5000000633299351e-01
+         scale:
+            - 1.9900743559037011e+00
+            - 1.9900743559037011e+00
+      reject_below: 1.0000000000000000e-02
       classes:
          -
             reference: !!opencv-matrix
@@ -114,4 +122,4 @@ ccvfh:
                - 1.9900751113891602e-01
                - 1.9900751113891602e-01
                - 1.9900751113891602e-01
-   content_checksum: "fnv1a64:680116343979267c"
+   content_checksum: "fnv1a64:591f2b8bdb09ca84"

@@ -85,6 +85,18 @@ TEST(Novelty, RowsLabelledUnknownTrainABackgroundClassWhosePredictionsAreUnknown
   EXPECT_GE(background, 9u);
 }
 
+TEST(Novelty, TheDefaultThresholdRejectsUnlessABackgroundClassWasLearnt) {
+  io::FeatureTable train = blobs(3, 30, 6, 6.0, 1);
+  EXPECT_DOUBLE_EQ(trainClassifier(train, smallGrid(), "t.csv").reject_below, TrainOptions::kRejectBelow);
+  for (std::size_t i = 0; i < train.rows(); ++i)
+    if (train.labels[i] == "class2") train.labels[i] = io::kUnknownLabel;
+  const SvmClassifier bg = trainClassifier(train, smallGrid(), "t.csv");
+  EXPECT_DOUBLE_EQ(bg.reject_below, 0.0);
+  // The novelty's space is standardised on the two known classes alone.
+  io::FeatureTable known = blobs(2, 30, 6, 6.0, 1);
+  EXPECT_EQ(bg.novelty.scaling.mean, trainClassifier(known, smallGrid(), "k.csv").scaling.mean);
+}
+
 TEST(Novelty, BadOptionsAreInputErrors) {
   TrainOptions o;
   o.reject_below = 1.5;

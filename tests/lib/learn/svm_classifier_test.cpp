@@ -173,6 +173,9 @@ std::string restamped(std::string text) {
   return text;
 }
 
+// Made again with each model format: descriptor "t", 2 bins, rows a1-a4 of class a at (0, 0),
+// (0.1, 0), (0, 0.1), (0.1, 0.1) and b1-b4 of class b at the same + (1, 1), then
+// `ccvfh-train f.csv --folds 2 --c-grid 1 --gamma-grid 0.5,1 --output tiny.yml`.
 const std::string kTinyModel = std::string(CCVFH_SOURCE_DIR) + "/fuzz/corpus/model/tiny.yml";
 
 TEST(SvmClassifier, AnyChangedByteIsAChecksumMismatch) {
