@@ -177,6 +177,28 @@ double lineAngle(double a, double b) {  // angle between two undirected horizont
   return std::abs(d);
 }
 
+TEST(GraspTool, NeverPlansAnObjectRecognisedAsUnknown) {
+  ScratchDir dir;
+  Scene scene;
+  scene.add(box(0.45, 0.05, 0.3, 0.20, 0.06, 0.12), "cereal_box", 0.3 + kPi / 2, true);
+  scene.add(cylinder(0.40, -0.20, 0.035, 0.10), "unknown", 0, false);  // the window blinds, say
+  scene.write(dir);
+  // Even a place pose named "unknown" does not make it a class to pick.
+  json robot = scene.robot();
+  robot["place"]["unknown"] = {{"position", {-0.1, 0.45, 0.1}}, {"yaw", 0.0}};
+  ccvfh::test::writeText(dir / "robot.json", robot.dump(1));
+  const auto r = runTool("ccvfh-grasp", planArgs(dir));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json plan = json::parse(ccvfh::test::readText(dir / "plan.json"));
+  ASSERT_EQ(plan["objects"].size(), 2u);
+  EXPECT_EQ(plan["objects"][0]["status"], "planned");
+  EXPECT_EQ(plan["objects"][1]["status"], "unknown");
+  EXPECT_NE(plan["objects"][1]["reason"].get<std::string>().find("no known object"), std::string::npos);
+  EXPECT_TRUE(plan["objects"][1]["waypoints"].empty());
+  EXPECT_EQ(plan["summary"]["unknown"], 1);
+  EXPECT_EQ(plan["summary"]["planned"], 1);
+}
+
 TEST(GraspTool, PlansASyntheticSceneWithinOneCentimetreAndPassesCheck) {
   ScratchDir dir;
   const Scene scene = tabletop();

@@ -1,7 +1,10 @@
 // scripts/scenes-table.sh on a few real Washington RGB-D Scenes frames (read from
 // ../shared/data/real; skipped, saying so, without it).
 #include <cstdlib>
+#include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -13,6 +16,17 @@ namespace {
 namespace fs = std::filesystem;
 using test::ScratchDir;
 using test::shellQuote;
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = text.find('\n', at);
+    out.push_back(text.substr(at, end == std::string::npos ? std::string::npos : end - at));
+    at = end == std::string::npos ? text.size() : end + 1;
+  }
+  return out;
+}
 
 int runScenesTable(const ScratchDir& dir, const fs::path& frames, const fs::path& mat) {
   const std::string cmd = "BIN=" + shellQuote(CCVFH_TOOL_DIR) + " TRAIN_ARGS='--folds 2' JOBS=2 CV_BLOCK=2 SIZE_WEIGHT=10 " +
@@ -59,6 +73,51 @@ TEST(ScenesTable, RunsOnRealWashingtonScenesFrames) {
   EXPECT_LE(det["overall"]["recall"].get<double>(), 1.0);
   EXPECT_TRUE(det["categories"].contains("cereal_box"));
   EXPECT_TRUE(fs::exists(dir / "out" / "overlay-frame39.png"));
+
+  // Every segment of the test frames, end to end: each row's predictions.csv holds every one of
+  // them, and its metrics.json counts every labelled box of those frames.
+  std::size_t test_segments = 0;
+  for (int n : {35, 36, 39, 40})
+    test_segments += lines(test::readText(dir / "out" / "segments" / (std::to_string(n) + ".truth.csv"))).size() - 1;
+  for (const char* row : {"end-to-end", "end-to-end-open"}) {
+    SCOPED_TRACE(row);
+    const fs::path e2e = dir / "out" / "color-cvfh" / row;
+    const auto rows = lines(test::readText(e2e / "predictions.csv"));
+    ASSERT_FALSE(rows.empty());
+    EXPECT_EQ(rows[0], "id,predicted,score");
+    EXPECT_EQ(rows.size() - 1, test_segments);
+    const auto m = nlohmann::json::parse(test::readText(e2e / "metrics.json"));
+    EXPECT_EQ(m["format"], "ccvfh-end-to-end/1");
+    EXPECT_EQ(m["segments"]["total"].get<std::size_t>(), test_segments);
+    EXPECT_EQ(m["overall"]["labelled"], det["overall"]["labelled"]);
+    EXPECT_GT(m["segments"]["unknown"].get<int>(), 0);
+    EXPECT_FALSE(m["curve"].empty());
+    EXPECT_TRUE(fs::exists(dir / "out" / "color-cvfh" / "cv" / row / "metrics.json"));
+  }
+
+  // The objects' own model, trained with the default threshold, calls the training frames'
+  // background unknown: frame 31's two largest segments are the window blinds and the sill.
+  const std::string tools = shellQuote(CCVFH_TOOL_DIR);
+  const fs::path out = dir / "out";
+  const std::string classify =
+      tools + "/ccvfh-dataset -q relabel " + shellQuote((out / "color-cvfh" / "segments.csv").string()) + " --truth " +
+      shellQuote((out / "segments" / "31.truth.csv").string()) + " --unmatched-label unknown --output " +
+      shellQuote((dir / "frame31.csv").string()) + " && " + tools + "/ccvfh-eval -q classify --model " +
+      shellQuote((out / "color-cvfh" / "model.yml").string()) + " " + shellQuote((dir / "frame31.csv").string()) +
+      " --output " + shellQuote((dir / "frame31").string());
+  ASSERT_EQ(std::system(classify.c_str()), 0);
+  const auto segments = nlohmann::json::parse(test::readText(out / "segments" / "all" / "table_1_31" / "segments.json"));
+  std::vector<std::pair<int, std::string>> by_size;  // (points, id)
+  for (const auto& o : segments["objects"])
+    by_size.emplace_back(o["points"].get<int>(), segments["input"]["path"].get<std::string>() + "#" +
+                                                     std::to_string(o["id"].get<int>()));
+  std::sort(by_size.rbegin(), by_size.rend());
+  const std::string predictions = test::readText(dir / "frame31" / "predictions.csv");
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::size_t at = predictions.find(by_size[i].second + ",unknown,unknown,");
+    EXPECT_NE(at, std::string::npos) << by_size[i].second << " (" << by_size[i].first << " points) in\n" << predictions;
+  }
+
   // Resumable: a second run redoes nothing.
   ASSERT_EQ(runScenesTable(dir, frames, mat), 0) << test::readText(dir / "log");
   EXPECT_EQ(test::readText(dir / "log").find("run  "), std::string::npos) << test::readText(dir / "log");
