@@ -48,6 +48,8 @@ $(DATA)/synth-table2/matched-objects/.complete:
 	$(MAKE) -f Makefile.datasets $@ DATA=$(DATA) BIN=$(BIN) $(SYNTH_ARGS)
 $(DATA)/synth-table2/scene-cut-objects/.complete:
 	$(MAKE) -f Makefile.datasets $@ DATA=$(DATA) BIN=$(BIN) $(SYNTH_ARGS)
+$(DATA)/synth-table2/open-set-scenes/.complete:
+	$(MAKE) -f Makefile.datasets $@ DATA=$(DATA) BIN=$(BIN) $(SYNTH_ARGS)
 
 ifeq ($(SLURM),1)
 $(RESULTS)/table1/.complete: $(T1_DEPS)
@@ -71,8 +73,10 @@ $(RESULTS)/table1/.complete: $(RESULTS)/table1/.chain-0 $(RESULTS)/table1/.chain
 	touch $@
 endif
 $(RESULTS)/table2/.complete: $(DATA)/synth-table2/objects/.complete $(DATA)/synth-table2/scenes/.complete \
-                             $(DATA)/synth-table2/matched-objects/.complete $(DATA)/synth-table2/scene-cut-objects/.complete
+                             $(DATA)/synth-table2/matched-objects/.complete $(DATA)/synth-table2/scene-cut-objects/.complete \
+                             $(DATA)/synth-table2/open-set-scenes/.complete
 	MATCHED_CAPTURES=$(DATA)/synth-table2/matched-objects SCENE_CUT_CAPTURES=$(DATA)/synth-table2/scene-cut-objects \
+	OPEN_SET_SCENES=$(DATA)/synth-table2/open-set-scenes \
 	  $(RUN_TABLE)table2.sh $(DATA)/synth-table2/objects $(DATA)/synth-table2/scenes $(RESULTS)/table2
 	touch $@
 $(RESULTS)/grasp/.complete: $(RESULTS)/table2/.complete

@@ -5,6 +5,10 @@
 #   scripts/table2.sh TRAIN_DATASET_DIR SCENES_DIR OUT_DIR
 # SCENES_DIR holds scene_NNN.pcd, scene_NNN_labels.pcd and scene_NNN.json (ccvfh-synth scenes).
 # SEGMENT_METHOD (default ransac-euclidean, the paper's) chooses ccvfh-segment's method.
+# Every segment of the scenes is also classified end to end ($out/TRAINING/end-to-end-open/: the
+# models know no room, only the objects; docs/scenes.md, "Every segment"). OPEN_SET_SCENES=DIR
+# (ccvfh-synth scenes --distractors N) adds the open-set check, $out/TRAINING/open-set/: scenes
+# with objects of no class, each segment classified and scored the same way.
 # PART runs one part of it, as a cluster job does (scripts/slurm/table2.sh, docs/scale-out.md),
 # SHARDS=N slices each, TASK (default $SLURM_ARRAY_TASK_ID) picks the slice:
 #   segment          TASK = shard: segments and matches a slice of the scenes
@@ -108,6 +112,49 @@ classify() {
   step "evaluate $d" "$out/$d/eval" ccvfh-eval classify --model "$out/$d/model.yml" --reject-below 0 "$out/$d/test.csv" \
     --output "$out/$d/eval"
 }
+thresholds=0,0.0001,0.0003,0.001,0.002,0.005,0.01,0.02,0.03,0.05,0.075,0.1,0.15,0.2,0.3
+# end_to_end TRAINING FEATURES SCENES_DIR DEST SEGMENT_DIR...: every segment of FEATURES (labelled
+# by the truth CSVs beside the segment folders, unknown where they matched nothing) classified by
+# the training's model with its default threshold, and scored against SCENES_DIR's label PCDs.
+end_to_end() {
+  local t=$1 features=$2 truth_dir=$3 dest=$4
+  shift 4
+  step "label every segment ${dest#"$out/"}" "$dest/every-segment.csv" ccvfh-dataset -q relabel "$features" \
+    --truth "${@/%/.truth.csv}" --unmatched-label unknown --output "$dest/every-segment.csv"
+  step "classify every segment ${dest#"$out/"}" "$dest/classify" ccvfh-eval -q classify --model "$out/$t/model.yml" \
+    "$dest/every-segment.csv" --output "$dest/classify"
+  step "score every segment ${dest#"$out/"}" "$dest/metrics.json" ccvfh-eval -q end-to-end "$@" --scenes "$truth_dir" \
+    --predictions "$dest/classify/predictions.csv" --thresholds "$thresholds" --output "$dest"
+}
+# The open-set scenes: segmented and matched here (in a cluster's finish part too), then each
+# descriptor's features and each training's end-to-end run.
+open_set() {
+  local os=$out/open-set d t
+  local -a pcds=() dirs=()
+  mapfile -t pcds < <(find "$OPEN_SET_SCENES" -maxdepth 1 -name 'scene_*.pcd' ! -name '*_labels.pcd' | LC_ALL=C sort)
+  (( ${#pcds[@]} > 0 )) || die "OPEN_SET_SCENES=$OPEN_SET_SCENES: no scene_NNN.pcd files (ccvfh-synth scenes --distractors 2)"
+  mapfile -t dirs < <(printf '%s\n' "${pcds[@]}" | sed -e "s#.*/#$os/segments/#" -e 's#\.pcd$##')
+  mkdir -p "$os/segments"
+  local seg_out=$os/segments
+  (( ${#pcds[@]} > 1 )) || seg_out=${dirs[0]}
+  step "segment open-set scenes" "$seg_out" ccvfh-segment -q "${pcds[@]}" --jobs "$jobs" --method "$method" --seed "$seed" \
+    --output "$seg_out"
+  for p in "${pcds[@]}"; do
+    local name; name=$(basename "$p" .pcd)
+    step "match open-set $name" "$os/segments/$name.truth.csv" ccvfh-dataset -q label-segments "$os/segments/$name" \
+      --truth "$OPEN_SET_SCENES/${name}_labels.pcd" --scene-json "$OPEN_SET_SCENES/$name.json" \
+      --output "$os/segments/$name.truth.csv"
+  done
+  for d in "${descriptors[@]}"; do
+    mkdir -p "$os/$d"
+    step "describe open-set $d" "$os/$d/segments.csv" ccvfh-describe -q "${dirs[@]}" --descriptor "$d" --jobs "$jobs" \
+      --output "$os/$d/segments.csv"
+  done
+  for t in "${trainings[@]}"; do
+    mkdir -p "$out/$t/open-set"
+    end_to_end "$t" "$os/$(training_descriptor "$t")/segments.csv" "$OPEN_SET_SCENES" "$out/$t/open-set" "${dirs[@]}"
+  done
+}
 compare() {
   local metrics=() names="CVFH,Color-CVFH,Color-CVFH + views"
   for t in "${trainings[@]}"; do metrics+=("$out/$t/eval/metrics.json"); done
@@ -122,8 +169,13 @@ everything() {
   [[ -n ${MERGE:-} ]] || segment
   score_segmentation
   for d in "${descriptors[@]}"; do describe_scenes "$d"; done
-  for t in "${trainings[@]}"; do classify "$t"; done
+  for t in "${trainings[@]}"; do
+    classify "$t"
+    mkdir -p "$out/$t/end-to-end-open"
+    end_to_end "$t" "$out/$(training_descriptor "$t")/scene-objects.csv" "$scenes" "$out/$t/end-to-end-open" "${seg_dirs[@]}"
+  done
   compare
+  [[ -z ${OPEN_SET_SCENES:-} ]] || open_set
 }
 
 case ${PART:-all} in

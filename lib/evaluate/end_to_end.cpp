@@ -50,9 +50,27 @@ EndToEndTruth endToEndTruth(const std::vector<std::filesystem::path>& segments_d
     const auto rows = matchSegmentsToTruth(dir, scenes_dir / (stem + "_labels.pcd"), scenes_dir / (stem + ".json"),
                                            &visible);
     t.segments.insert(t.segments.end(), rows.begin(), rows.end());
-    for (const auto& c : visible) ++t.labelled[c];
+    for (const auto& c : visible)
+      if (c != io::kUnknownLabel) ++t.labelled[c];
   }
   return t;
+}
+
+std::string endToEndTable(const EndToEndMetrics& m) {
+  std::string t = "| class | precision | recall | F1 | TP | FP | FN |\n|---|---|---|---|---|---|---|\n";
+  auto row = [&](const EndToEndScores& s, const std::string& name) {
+    t += "| " + name + " | " + formatPercent(s.precision) + " | " + formatPercent(s.recall) + " | " + formatF1(s.f1) +
+         " | " + std::to_string(s.tp) + " | " + std::to_string(s.fp) + " | " + std::to_string(s.fn) + " |\n";
+  };
+  for (const auto& s : m.per_class) row(s, displayClassName(s.name));
+  row(m.overall, "**overall**");
+  t += "\n" + std::to_string(m.segments) + " segments: " + std::to_string(m.unknown) + " called unknown (" +
+       std::to_string(m.unknown_matched) + " of them labelled objects), " + std::to_string(m.background_fp) +
+       " unlabelled given a class, " + std::to_string(m.confused_fp) + " labelled given another class";
+  if (m.distractor_segments > 0)
+    t += "; " + std::to_string(m.distractor_rejected) + " of " + std::to_string(m.distractor_segments) +
+         " distractor segments called unknown";
+  return t + ".\n";
 }
 
 std::string endToEndPredictionsCsv(const EndToEndTruth& truth, const std::map<std::string, SegmentPrediction>& p) {
@@ -91,6 +109,10 @@ EndToEndMetrics scoreEndToEnd(const EndToEndTruth& truth, const std::map<std::st
   EndToEndMetrics m;
   m.segments = truth.segments.size();
   for (const auto& s : truth.segments) {
+    // A labelled distractor (ccvfh-synth --distractors) is an object of no class: as the blinds.
+    const bool distractor = s.label == io::kUnknownLabel;
+    const std::string& label = distractor ? std::string() : s.label;
+    m.distractor_segments += distractor;
     const auto p = predicted.find(s.id);
     if (p == predicted.end()) {
       ++m.unpredicted;
@@ -98,16 +120,17 @@ EndToEndMetrics scoreEndToEnd(const EndToEndTruth& truth, const std::map<std::st
     }
     if (p->second == io::kUnknownLabel) {
       ++m.unknown;
-      m.unknown_matched += !s.label.empty();
+      m.unknown_matched += !label.empty();
+      m.distractor_rejected += distractor;
       continue;
     }
     EndToEndScores& c = scores(p->second);
-    if (!s.label.empty() && classKey(s.label) == classKey(p->second)) {
+    if (!label.empty() && classKey(label) == classKey(p->second)) {
       ++c.tp;
       continue;
     }
     ++c.fp;
-    ++(s.label.empty() ? m.background_fp : m.confused_fp);
+    ++(label.empty() ? m.background_fp : m.confused_fp);
   }
   m.overall.name = "overall";
   for (auto& [key, s] : by_key) {
@@ -135,6 +158,8 @@ nlohmann::json toJson(const EndToEndMetrics& m) {
   j["segments"] = {{"total", m.segments},           {"unknown", m.unknown},
                    {"unknown_matched", m.unknown_matched}, {"unpredicted", m.unpredicted},
                    {"background_fp", m.background_fp}, {"confused_fp", m.confused_fp}};
+  if (m.distractor_segments > 0)
+    j["distractors"] = {{"segments", m.distractor_segments}, {"rejected", m.distractor_rejected}};
   return j;
 }
 

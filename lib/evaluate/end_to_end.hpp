@@ -31,7 +31,7 @@ struct EndToEndTruth {
 EndToEndTruth endToEndTruth(const std::vector<FrameBoxMatch>& frames);
 // From segmentations of scenes with label PCDs (ccvfh-synth's layout): the segments.json input
 // path's stem names `<scenes_dir>/<stem>_labels.pcd` and `<stem>.json`; every truth object with
-// points in the label PCD is an object.
+// points in the label PCD is an object, except distractors (class io::kUnknownLabel).
 EndToEndTruth endToEndTruth(const std::vector<std::filesystem::path>& segments_dirs,
                             const std::filesystem::path& scenes_dir);
 
@@ -51,6 +51,9 @@ struct EndToEndMetrics {
   std::size_t unpredicted = 0;            // segments without a prediction: neither TP nor FP
   std::size_t background_fp = 0;          // segments of no labelled object given a class
   std::size_t confused_fp = 0;            // segments of a labelled object given another class
+  // Segments matched to a labelled object of no class (label io::kUnknownLabel: ccvfh-synth's
+  // distractors), and how many of them were called unknown. They count as background.
+  std::size_t distractor_segments = 0, distractor_rejected = 0;
 };
 
 // `predicted` maps a segment id to its class (or io::kUnknownLabel). Class names are compared by
@@ -60,6 +63,10 @@ EndToEndMetrics scoreEndToEnd(const EndToEndTruth& truth, const std::map<std::st
                               const std::string& predictions_name);
 
 nlohmann::json toJson(const EndToEndMetrics& m);
+
+// table.md: one row per class and the overall row (precision, recall, F1 as the paper prints
+// them; TP, FP, FN), then a line counting the segments.
+std::string endToEndTable(const EndToEndMetrics& m);
 
 // One prediction of a segment, as predictions.csv holds it.
 struct SegmentPrediction {

@@ -1,4 +1,6 @@
 #include "synth/catalogue.hpp"
+
+#include "io/feature_table.hpp"
 #include "io/math_constants.hpp"
 
 #include <cmath>
@@ -338,6 +340,62 @@ std::vector<ObjectModel> table2Models() {
     p.seed = 106;
     out.push_back(standing("others", "box", std::make_shared<BoxShape>(p),
                            {{"shape", "box 8 x 8 x 10 cm"}, {"colours", "two faces like the cup, two brown with text"}}));
+  }
+  return out;
+}
+
+std::vector<ObjectModel> distractorModels() {
+  std::vector<ObjectModel> out;
+  auto plainFace = [](Vec3 hsv) {
+    FacePrint f;
+    f.background_hsv = hsv;
+    f.gradient_hsv = {hsv.x(), hsv.y(), hsv.z() * 0.85};
+    return f;
+  };
+  {  // book: a purple cover with white text, lying flat (wider and flatter than any class)
+    BoxParams p;
+    p.size = {0.21, 0.15, 0.035};
+    for (auto& f : p.faces) f = plainFace({280, 0.6, 0.45});
+    PrintElement text;
+    text.kind = PrintElement::Text;
+    text.u0 = 0.15; text.u1 = 0.85; text.v0 = 0.2; text.v1 = 0.5; text.line = 0.08;
+    text.hsv = {0, 0, 0.9};
+    text.seed = 11;
+    p.faces[4].elements = {text};
+    p.seed = 201;
+    out.push_back(standing(io::kUnknownLabel, "book", std::make_shared<BoxShape>(p),
+                           {{"shape", "book 21 x 15 x 3.5 cm, lying flat"}, {"colours", "purple, white text"}}));
+  }
+  {  // vase: widening then narrowing, teal, taller than the cup and wider than the bottles
+    RevolveParams p;
+    p.profile_z = {0, 0.005, 0.07, 0.15, 0.2};
+    p.profile_r = {0.035, 0.04, 0.058, 0.038, 0.05};
+    p.body_hsv = {175, 0.6, 0.45};
+    p.top_hsv = {175, 0.5, 0.15};
+    p.specular = 0.35;
+    p.shininess = 60;
+    p.seed = 202;
+    out.push_back(standing(io::kUnknownLabel, "vase", std::make_shared<RevolveShape>(p),
+                           {{"shape", "vase, 20 cm"}, {"colours", "teal"}}));
+  }
+  {  // tin: a plain cylinder, magenta with a silver band
+    RevolveParams p;
+    p.profile_z = {0, 0.002, 0.118, 0.12};
+    p.profile_r = {0.04, 0.042, 0.042, 0.04};
+    p.body_hsv = {320, 0.7, 0.7};
+    p.bands = {band(0.1, 0.12, {0, 0, 0.75})};
+    p.top_hsv = {0, 0, 0.7};
+    p.seed = 203;
+    out.push_back(standing(io::kUnknownLabel, "tin", std::make_shared<RevolveShape>(p),
+                           {{"shape", "cylinder 8.4 x 12 cm"}, {"colours", "magenta, silver band"}}));
+  }
+  {  // pencil case: a long, low box, dark slate
+    BoxParams p;
+    p.size = {0.2, 0.05, 0.045};
+    for (auto& f : p.faces) f = plainFace({230, 0.3, 0.3});
+    p.seed = 204;
+    out.push_back(standing(io::kUnknownLabel, "pencil_case", std::make_shared<BoxShape>(p),
+                           {{"shape", "box 20 x 5 x 4.5 cm"}, {"colours", "slate"}}));
   }
   return out;
 }

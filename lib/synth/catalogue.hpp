@@ -33,4 +33,9 @@ std::vector<ObjectModel> table1Models(std::uint64_t seed);
 std::vector<std::string> table2Categories();
 std::vector<ObjectModel> table2Models();
 
+// Shapes and colours that belong to no Table II class (a book, a vase, a tin, a pencil case),
+// for the open-set check (`ccvfh-synth scenes --distractors N`); their class is io::kUnknownLabel,
+// what a classifier should call them.
+std::vector<ObjectModel> distractorModels();
+
 }  // namespace ccvfh::synth

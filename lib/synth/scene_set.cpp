@@ -49,9 +49,11 @@ struct Layout {
   std::vector<std::size_t> models;
   std::vector<PlacedShape> placed;
   std::vector<double> yaw;
+  int class_objects = 0;  // placed[0, class_objects) are objects of a class, the rest distractors
 };
 
-Layout drawLayout(const SceneSetOptions& o, const std::vector<ObjectModel>& models, Rng& rng) {
+// models[0, class_models) are the classes' objects, the rest distractors.
+Layout drawLayout(const SceneSetOptions& o, const std::vector<ObjectModel>& models, std::size_t class_models, Rng& rng) {
   Layout L;
   // Table top at world z = 0, 1.6 x 1.0 m; beyond it the sensor gets no return (open room).
   L.table.x0 = -0.8; L.table.x1 = 0.8; L.table.y0 = -0.5; L.table.y1 = 0.5;
@@ -69,12 +71,14 @@ Layout drawLayout(const SceneSetOptions& o, const std::vector<ObjectModel>& mode
   drawCaptureConditions(rng, L.light, L.sensor);
 
   const int n = uniformInt(rng, o.min_objects, o.max_objects);
-  std::vector<std::size_t> order(models.size());
+  std::vector<std::size_t> order(class_models);
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::shuffle(order.begin(), order.end(), rng);
   std::vector<Vec3> positions;
-  for (int j = 0; j < n; ++j) {
-    const ObjectModel& m = models[order[static_cast<std::size_t>(j)]];
+  // Places models[i] near the target, clear of the objects already placed; false when the table
+  // is too crowded for it (the scene then has fewer objects).
+  auto place = [&](std::size_t i) {
+    const ObjectModel& m = models[i];
     const double r = footprint(m);
     Vec3 pos;
     bool ok = false;
@@ -88,24 +92,40 @@ Layout drawLayout(const SceneSetOptions& o, const std::vector<ObjectModel>& mode
         if ((pos - positions[q]).head<2>().norm() < r + rq + 0.01) { ok = false; break; }
       }
     }
-    if (!ok) continue;  // table too crowded for this one: the scene has fewer objects
+    if (!ok) return false;
     const double yaw = uniform(rng, -kPi, kPi);
     PlacedShape p;
     p.shape = m.shape.get();
     p.rotation = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix() * m.rest_rotation;
     p.translation = pos + Vec3(0, 0, m.rest_height);
     p.id = static_cast<int>(L.placed.size()) + 2;  // mOSD: objects are k >= 2
-    L.models.push_back(order[static_cast<std::size_t>(j)]);
+    L.models.push_back(i);
     L.placed.push_back(p);
     L.yaw.push_back(yaw);
     positions.push_back(pos);
-  }
+    return true;
+  };
+  for (int j = 0; j < n; ++j) place(order[static_cast<std::size_t>(j)]);
+  L.class_objects = static_cast<int>(L.placed.size());
+  // Distractors after the class objects, so that a set without them draws exactly as before.
+  const int distractor_models = static_cast<int>(models.size() - class_models);
+  for (int j = 0; j < o.distractors && distractor_models > 0; ++j)
+    place(class_models + static_cast<std::size_t>(uniformInt(rng, 0, distractor_models - 1)));
   return L;
 }
 
+// The Table II objects, then the distractors.
 const std::vector<ObjectModel>& sceneModels() {
-  static const std::vector<ObjectModel> models = table2Models();
+  static const std::vector<ObjectModel> models = [] {
+    std::vector<ObjectModel> m = table2Models();
+    for (auto& d : distractorModels()) m.push_back(std::move(d));
+    return m;
+  }();
   return models;
+}
+std::size_t classModels() {
+  static const std::size_t n = table2Models().size();
+  return n;
 }
 
 // The layout of scene `index` and its frame: drawn again until every object shows enough points.
@@ -128,9 +148,9 @@ DrawnScene drawScene(const SceneSetOptions& o, int index) {
   const Intrinsics k;
   DrawnScene d;
   for (int attempt = 0;; ++attempt) {
-    d.layout = drawLayout(o, sceneModels(), rng);
+    d.layout = drawLayout(o, sceneModels(), classModels(), rng);
     const Layout& L = d.layout;
-    const bool enough = static_cast<int>(L.placed.size()) >= o.min_objects;
+    const bool enough = L.class_objects >= o.min_objects;
     if (enough) {
       d.frame = renderFrame(L.placed, L.table, L.camera, k, L.light, L.sensor, {0, 0, k.width, k.height}, rng());
       d.visible = visiblePoints(d.frame, static_cast<int>(L.placed.size()) + 1);
@@ -293,6 +313,9 @@ SceneSetSummary generateScenes(const SceneSetOptions& o, const io::ProgressCallb
   sum.scenes = static_cast<int>(index.size());
   nlohmann::json models = nlohmann::json::array();
   for (const auto& m : table2Models()) models.push_back({{"class", m.category}, {"instance", m.instance}, {"model", m.description}});
+  if (o.distractors > 0)
+    for (const auto& m : distractorModels())
+      models.push_back({{"class", m.category}, {"instance", m.instance}, {"model", m.description}});
   io::writeJsonFile(o.output / "scenes.json",
                     {{"generator", "ccvfh-synth scenes"}, {"options", o.toJson()},
                      {"sensor", sensorDescription(SensorModel{}, Intrinsics{})}, {"objects", models},

@@ -45,6 +45,7 @@ void SceneSetOptions::check() const {
   if (first_index < 0 || first_index > 1000000) throw io::InputError("--first-index must be between 0 and 1000000");
   if (jobs < 0 || jobs > 1024) throw io::InputError("--jobs must be between 0 (all cores) and 1024");
   if (isolate_margin < 0 || isolate_margin > 640) throw io::InputError("--isolate-margin must be between 0 and 640 pixels");
+  if (distractors < 0 || distractors > 4) throw io::InputError("--distractors must be between 0 and 4");
   if (isolate_margin > 0 && !isolate) throw io::InputError("--isolate-margin needs --isolate (it crops each object's own frame)");
 }
 
@@ -53,6 +54,7 @@ nlohmann::json SceneSetOptions::toJson() const {
                       {"first_index", first_index}};
   if (isolate) j["isolate"] = true;  // the default set's scenes.json stays as it was
   if (isolate_margin > 0) j["isolate_margin_px"] = isolate_margin;
+  if (distractors > 0) j["distractors"] = distractors;
   return j;
 }
 

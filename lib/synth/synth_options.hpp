@@ -47,6 +47,9 @@ struct SceneSetOptions {
   // image of its bounding sphere; the rest of the frame gives no return. A fifth of the pixels
   // at tabletop range, so training scenes cost a fifth (docs/scenes.md, "Size"). 0: the whole frame.
   int isolate_margin = 0;
+  // Objects of no class added to each scene (a book, a vase, a tin, a pencil case; class
+  // "unknown" in scene_NNN.json): the open-set check of docs/scenes.md, "Every segment".
+  int distractors = 0;
   int jobs = 0;
   void check() const;
   nlohmann::json toJson() const;

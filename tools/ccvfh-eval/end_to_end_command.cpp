@@ -39,7 +39,7 @@ EvalCommand addEndToEndCommand(CLI::App& parent) {
                     "Also score each threshold T: a segment is its svm_class where its score reaches T, unknown "
                     "below (metrics.json \"curve\": what ccvfh-eval classify --reject-below T would give)")
       ->delimiter(',');
-  c.app->add_option("--output", a->output, "Folder for predictions.csv (id,predicted,score) and metrics.json")->required();
+  c.app->add_option("--output", a->output, "Folder for predictions.csv (id,predicted,score), metrics.json and table.md")->required();
   c.run = [a] {
     if (a->boxes.empty() == a->scenes.empty())
       throw io::InputError("ccvfh-eval end-to-end needs --boxes MAT or --scenes DIR: the labelled objects to score against");
@@ -84,6 +84,7 @@ EvalCommand addEndToEndCommand(CLI::App& parent) {
     std::filesystem::create_directories(out);
     io::writeFileAtomic(out / "predictions.csv", evaluate::endToEndPredictionsCsv(truth, predictions));
     io::writeJsonFile(out / "metrics.json", metrics);
+    io::writeFileAtomic(out / "table.md", evaluate::endToEndTable(m));
     spdlog::info("{} segments ({} unknown): precision {:.3f}, recall {:.3f}, F1 {:.3f} over {} labelled objects; "
                  "wrote {} in {:.2f} s",
                  m.segments, m.unknown, m.overall.precision, m.overall.recall, m.overall.f1, m.overall.labelled,

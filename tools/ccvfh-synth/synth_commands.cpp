@@ -62,6 +62,9 @@ SynthCommand addScenesCommand(CLI::App& app) {
   sub->add_option("--isolate-margin", opt->isolate_margin,
                   "With --isolate: render only a window PX pixels beyond each object's image (no return "
                   "elsewhere); 0 renders the whole frame")->capture_default_str();
+  sub->add_option("--distractors", opt->distractors,
+                  "Objects of no class added to each scene (class \"unknown\"): the open-set check")
+      ->capture_default_str();
   sub->add_option("--jobs", opt->jobs, "Threads (0: all cores); never changes the output")->capture_default_str();
   return {sub, [opt] {
             opt->check();

@@ -73,7 +73,25 @@ TEST(EndToEnd, NothingClaimedGivesZeroPrecisionNamedUndefined) {
   EXPECT_NE(std::find(m.overall.undefined.begin(), m.overall.undefined.end(), "precision"), m.overall.undefined.end());
   const auto j = toJson(m);
   EXPECT_EQ(j["format"], "ccvfh-end-to-end/1");
+  const std::string table = endToEndTable(m);
+  EXPECT_NE(table.find("| **overall** | 0.00% | 0.00% | 0.00 | 0 | 0 | 4 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("5 segments: 5 called unknown (3 of them labelled objects)"), std::string::npos) << table;
   EXPECT_EQ(j["segments"]["unknown"], 5);
+}
+
+TEST(EndToEnd, ADistractorIsBackgroundAndItsRejectionsAreCounted) {
+  EndToEndTruth t;
+  t.segments = {seg("s#1", "cup"), seg("s#2", io::kUnknownLabel), seg("s#3", io::kUnknownLabel)};
+  t.labelled = {{"cup", 1}};
+  const EndToEndMetrics m =
+      scoreEndToEnd(t, {{"s#1", "cup"}, {"s#2", "cup"}, {"s#3", io::kUnknownLabel}}, "p.csv");
+  EXPECT_EQ(m.overall.tp, 1u);
+  EXPECT_EQ(m.overall.fp, 1u);
+  EXPECT_EQ(m.background_fp, 1u);
+  EXPECT_EQ(m.unknown_matched, 0u);
+  EXPECT_EQ(m.distractor_segments, 2u);
+  EXPECT_EQ(m.distractor_rejected, 1u);
+  EXPECT_EQ(toJson(m)["distractors"]["rejected"], 1);
 }
 
 TEST(EndToEnd, APredictionOfAnotherRunIsAnInputError) {

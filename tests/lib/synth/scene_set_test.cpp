@@ -187,6 +187,36 @@ TEST(SceneSet, IsolatedSetWritesOneSceneAnObject) {
   EXPECT_FALSE(fs::exists(o.output / "scene_000.pcd"));
 }
 
+TEST(SceneSet, DistractorsAreObjectsOfNoClassAddedAfterTheSameClassObjects) {
+  SceneSetOptions plain;
+  plain.output = "unused";
+  plain.count = 1;
+  plain.seed = 5;
+  SceneSetOptions with = plain;
+  with.distractors = 2;
+  std::size_t distractors = 0;
+  for (int index : {0, 1, 2}) {
+    const SceneResult a = renderScene(plain, index), b = renderScene(with, index);
+    const auto &oa = a.description["objects"], &ob = b.description["objects"];
+    std::size_t classes = 0;
+    for (const auto& o : ob) {
+      if (o["class"] == "unknown") {
+        ++distractors;
+        EXPECT_GE(o["visible_points"].get<int>(), 300);  // every object shows enough points
+        continue;
+      }
+      ++classes;
+    }
+    EXPECT_LE(ob.size(), oa.size() + 2);
+    // Where the layout did not have to be drawn again, the class objects stand where they stood.
+    if (classes == oa.size() && ob[0]["pose"] == oa[0]["pose"])
+      for (std::size_t j = 0; j < oa.size(); ++j) EXPECT_EQ(ob[j]["instance"], oa[j]["instance"]);
+  }
+  EXPECT_GE(distractors, 3u);
+  with.distractors = 5;
+  EXPECT_THROW(with.check(), io::InputError);
+}
+
 TEST(SceneSet, OptionsAreChecked) {
   SceneSetOptions o;
   o.output = "x";

@@ -56,8 +56,10 @@ TEST(OccludedObjects, AreRecognisedByAModelTrainedOnCapturesAlone) {
       {"ccvfh-train", "-q " + q(dir / "train.csv") + " --output " + q(dir / "model.yml")},
       {"ccvfh-describe", "-q " + q(dir / "held-out/rgbd-dataset") + " --partial-views 1 --jobs 2 --output " +
                              q(dir / "held-out.csv")},
-      {"ccvfh-eval", "classify --model " + q(dir / "model.yml") + " " + q(dir / "held-out.csv") + " --output " +
-                         q(dir / "eval")},
+      // Which class, among the known ones: a closed set (the novelty score rejects many partial
+      // views of known objects, docs/scenes.md, "Every segment").
+      {"ccvfh-eval", "classify --model " + q(dir / "model.yml") + " --reject-below 0 " + q(dir / "held-out.csv") +
+                         " --output " + q(dir / "eval")},
   };
   for (const auto& step : steps) {
     const auto r = runTool(step.first, step.second);
