@@ -207,15 +207,23 @@ finish() {
   fi
   # One frame with each object's predicted class on it: the middle test frame, classified by the
   # model; without test frames, the middle training frame, classified by the fold that held it out.
+  # overlay-frameN.png: the matched objects only ("?" on the rest); overlay-frameN-<row>.png:
+  # every segment of an end-to-end row, the unknown ones in grey.
+  classified_by=
   if (( held_out )); then
-    shown=${test_frames[$(( ${#test_frames[@]} / 2 ))]} predictions="$out/color-cvfh/eval/predictions.csv"
+    shown=${test_frames[$(( ${#test_frames[@]} / 2 ))]} classified_by="$out/color-cvfh"
   elif (( cv_block > 0 )); then
     i=$(( ${#train_frames[@]} / 2 ))
-    shown=${train_frames[$i]} predictions="$out/color-cvfh/cv/fold$(( i / cv_block ))/eval/predictions.csv"
+    shown=${train_frames[$i]} classified_by="$out/color-cvfh/cv/fold$(( i / cv_block ))"
   fi
   if [[ -n "${shown:-}" ]]; then
     step "overlay frame $shown" "$out/overlay-frame$shown.png" ccvfh-eval -q overlay "$out/segments/all/${stem_of[$shown]}" \
-      --predictions "$predictions" --output "$out/overlay-frame$shown.png"
+      --predictions "$classified_by/eval/predictions.csv" --output "$out/overlay-frame$shown.png"
+    for row in end-to-end end-to-end-open; do
+      step "overlay frame $shown $row" "$out/overlay-frame$shown-$row.png" ccvfh-eval -q overlay \
+        "$out/segments/all/${stem_of[$shown]}" --predictions "$classified_by/$row/classify/predictions.csv" \
+        --output "$out/overlay-frame$shown-$row.png"
+    done
   fi
   log "real scenes: $out/comparison/comparison.md (held-out), $out/comparison-cv/comparison.md (cross-validation), $out/detection.json"
 }

@@ -17,7 +17,13 @@ namespace ccvfh::segment {
 // pixel (i % width, i / width); unorganised ones are projected into a 640x480 image with the
 // Kinect v1 intrinsics f = 570.3, c = (320, 240). Object k is labelled captions[k - 1] where
 // given (a predicted class, say), else with its id.
+// Objects k with greyed[k - 1] set are drawn in grey, caption too: what the classifier called no
+// known object.
+cv::Mat renderOverlay(const io::Cloud& cloud, const Segmentation& seg, const std::vector<std::string>& captions,
+                      const std::vector<bool>& greyed);
 cv::Mat renderOverlay(const io::Cloud& cloud, const Segmentation& seg, const std::vector<std::string>& captions = {});
+void writeOverlay(const std::filesystem::path& png, const io::Cloud& cloud, const Segmentation& seg,
+                  const std::vector<std::string>& captions, const std::vector<bool>& greyed);
 void writeOverlay(const std::filesystem::path& png, const io::Cloud& cloud, const Segmentation& seg,
                   const std::vector<std::string>& captions = {});
 

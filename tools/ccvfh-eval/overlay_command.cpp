@@ -9,6 +9,7 @@
 #include "grasp/predictions.hpp"
 #include "io/camera_intrinsics.hpp"
 #include "io/cloud_io.hpp"
+#include "io/feature_table.hpp"
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
 #include "segment/overlay.hpp"
@@ -20,7 +21,7 @@ EvalCommand addOverlayCommand(CLI::App& parent) {
   struct Args { std::string segments, predictions, output; };
   auto a = std::make_shared<Args>();
   EvalCommand c;
-  c.app = parent.add_subcommand("overlay", "Draw a segmented frame with each object's predicted class written on it");
+  c.app = parent.add_subcommand("overlay", "Draw a segmented frame with each object's predicted class written on it (unknown ones in grey)");
   c.app->add_option("SEGMENTS_DIR", a->segments, "ccvfh-segment folder of the frame")->required();
   c.app->add_option("--predictions", a->predictions, "predictions.csv from ccvfh-eval classify")->required();
   c.app->add_option("--output", a->output, "PNG to write")->required();
@@ -37,13 +38,15 @@ EvalCommand addOverlayCommand(CLI::App& parent) {
     std::map<std::string, std::string> predicted;
     for (const auto& p : grasp::readPredictions(a->predictions)) predicted[p.id] = p.predicted;
     std::vector<std::string> captions(seg.objects.size());
+    std::vector<bool> greyed(seg.objects.size(), false);
     std::size_t shown = 0;
     for (std::size_t k = 0; k < captions.size(); ++k) {
       const auto it = predicted.find(scene + "#" + std::to_string(k + 1));
       if (it != predicted.end()) ++shown;
       captions[k] = it == predicted.end() ? "?" : it->second;
+      greyed[k] = captions[k] == io::kUnknownLabel;  // no known object: drawn in grey
     }
-    segment::writeOverlay(a->output, *loaded.cloud, seg, captions);
+    segment::writeOverlay(a->output, *loaded.cloud, seg, captions, greyed);
     spdlog::info("{}: {} of {} objects have a prediction; wrote {} in {:.2f} s", a->segments, shown, captions.size(),
                  a->output, elapsedSeconds());
     return 0;
