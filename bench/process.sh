@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Whole processes, as a user times them in a shell loop: each tool against the program a PCL user
 # would write for the same step (bench/process/), on the same file, RUNS times each (default 9),
-# median wall time and the ratio. Then 150 Table II scenes segmented by one ccvfh-segment call.
+# median wall time and the ratio. Then 150 Table II scenes segmented by one ccvfh-segment call, and
+# the whole chain on one real Washington table_1 frame: segment, describe, classify and grasp (four
+# processes) against the chain a PCL user writes (bench/process/pcl_user_chain.cpp: the tutorial
+# segmentation, stock CVFH per cluster, the same SVM), both with models trained on frames 1-30.
 #   bench/process.sh [BUILD_DIR] [RUNS]
 # Needs ../shared/data/real (a mOSD frame and the Washington banana). BASELINE_BATCH=1 also runs the
 # tutorial program once over the 150 scenes (about two and a half minutes).
@@ -14,10 +17,12 @@ bin=$build/bin
 base=$build/bench/process
 frame=$real/mosd-learn/learn0.pcd
 banana=$real/wrgbd-sample/banana_1_1_1.pcd
-for f in "$bin/ccvfh-segment" "$bin/ccvfh-describe" "$bin/ccvfh-synth" "$base/pcl_tutorial_segment" "$base/pcl_cvfh_describe"; do
+table=$real/wrgbd-scenes/table_1
+for f in "$bin/ccvfh-segment" "$bin/ccvfh-describe" "$bin/ccvfh-synth" "$bin/ccvfh-eval" "$bin/ccvfh-grasp" \
+         "$base/pcl_tutorial_segment" "$base/pcl_cvfh_describe" "$base/pcl_user_chain"; do
   [[ -x $f ]] || { echo "process: $f is not built (cmake --build $build)" >&2; exit 2; }
 done
-for f in "$frame" "$banana"; do
+for f in "$frame" "$banana" "$table/table_1_32.png" "$real/wrgbd-scenes/table_1.mat"; do
   [[ -f $f ]] || { echo "process: $f is missing (the real data of ../shared/data/real)" >&2; exit 2; }
 done
 work=$(mktemp -d)
@@ -48,6 +53,19 @@ tutorial_full() { "$base/pcl_tutorial_segment" "$frame" "$work/tutf.$1" 0; }
 ours_describe() { "$bin/ccvfh-describe" -q "$banana" --output "$work/f.$1.csv"; }
 pcl_describe() { "$base/pcl_cvfh_describe" "$banana" "$work/p.$1.csv"; }
 ours_batch() { "$bin/ccvfh-segment" -q "$work"/scenes/scene_???.pcd --jobs 2 --output "$work/batch.$1"; }
+# The chain: frame 32 (the blinds, the sill and the robot's cables in view), models of frames 1-30.
+# Ours leaves segments larger than 0.5 m undescribed (--max-extent; the largest labelled object of
+# frames 1-62 is 0.31 m), as a user who knows the size of their objects would.
+chain_frame=$table/table_1_32.png
+ours_chain() {
+  local o=$work/chain.$1
+  "$bin/ccvfh-segment" -q "$chain_frame" --output "$o/seg" &&
+    "$bin/ccvfh-describe" -q "$o/seg" --descriptor color-cvfh --max-extent 0.5 --output "$o/f.csv" &&
+    "$bin/ccvfh-eval" -q classify --model "$work/models/color-cvfh/model.yml" "$o/f.csv" --output "$o/eval" &&
+    "$bin/ccvfh-grasp" -q --segments "$o/seg/segments.json" --predictions "$o/eval/predictions.csv" \
+      --robot "$work/robot.json" --output "$o/plan.json"
+}
+pcl_chain() { "$base/pcl_user_chain" "$chain_frame" "${chain_frame%.png}_depth.png" "$work/models/cvfh/model.yml" >"$work/pc.$1"; }
 tutorial_batch() {
   local s
   for s in "$work"/scenes/scene_???.pcd; do "$base/pcl_tutorial_segment" "$s" "$work/tb.$1/$(basename "$s" .pcd)"; done
@@ -70,3 +88,10 @@ if [[ ${BASELINE_BATCH:-0} == 1 ]]; then
 else
   row "segment 150 Table II scenes (--jobs 2)" "$a" "-" "-"
 fi
+mkdir -p "$work/frames"
+for n in $(seq 1 30); do cp "$table/table_1_$n.png" "$table/table_1_${n}_depth.png" "$work/frames/"; done
+BIN=$bin TRAIN_FRAMES=1-30 TEST_FRAMES=31-31 CV_BLOCK=0 JOBS=2 "$root/scripts/scenes-table.sh" "$work/frames" \
+  "$real/wrgbd-scenes/table_1.mat" "$work/models" >/dev/null 2>&1 || { echo "process: training the chain's models failed" >&2; exit 1; }
+"$bin/ccvfh-grasp" -q --print-robot ur5 --output "$work/robot.json"
+a=$(median_ms "$runs" ours_chain); b=$(median_ms "$runs" pcl_chain)
+row "whole chain, one table_1 frame (4 processes)" "$a" "$b" "$(ratio "$a" "$b")x"

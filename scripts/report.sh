@@ -10,6 +10,8 @@ get() { "$BIN/ccvfh-dataset" get "$t1_manifest" "$1"; }
 # The "overall" block of a JSON file written by a tool, as it stands there.
 json_block() { sed -n "/^  \"$2\": {/,/^  }/p" "$1"; }
 macro_f1() { json_block "$1" macro | sed -n 's/^ *"f1": \([0-9.e-]*\),*$/\1/p'; }
+# e2e METRICS KEY: the end-to-end "overall" figure KEY (precision, recall, f1) to three decimals.
+e2e() { json_block "$1" overall | sed -n "s/^ *\"$2\": \([0-9.e-]*\),*$/\1/p" | xargs printf '%.3f'; }
 
 cat <<EOT
 # ccvfh reproduction report
@@ -55,23 +57,68 @@ Segmentation against the ground truth (\`$results/table2/segmentation.json\`):
 $(json_block "$results/table2/segmentation.json" overall)
 \`\`\`
 
-$(cat "$results/table2/comparison/comparison.md")
+F1 per class (\`$results/table2/comparison/comparison-f1.md\`; recall, precision and accuracy of every
+column in \`$results/table2/comparison/comparison.md\` and \`comparison.csv\`):
+
+$(cat "$results/table2/comparison/comparison-f1.md")
 
 Confusion matrices: \`$results/table2/cvfh/eval/confusion.png\`, \`$results/table2/color-cvfh/eval/confusion.png\`,
 \`$results/table2/color-cvfh-views/eval/confusion.png\`$([[ -d $results/table2/color-cvfh-matched ]] && printf ', `%s`' "$results/table2/color-cvfh-matched/eval/confusion.png")$([[ -d $results/table2/color-cvfh-size ]] && printf ', `%s`' "$results/table2/color-cvfh-size/eval/confusion.png").
 
-## Grasp run (UR5, Color-CVFH classifier of Table II)
-| scene | objects | planned | plan check | worst grasp-point error vs true visible centroid (m) |
-|---|---|---|---|---|
+## Grasp run (UR5, $(sed -n 's/.*--model \([^ ]*\)\/model.yml.*/\1/p' "$(find "$results/grasp" -name eval.step | sort | head -1)" | xargs basename) classifier of Table II)
+| scene | objects | planned | called unknown (not planned) | plan check | worst grasp-point error vs true visible centroid (m) |
+|---|---|---|---|---|---|
 $(for d in $(find "$results/grasp" -mindepth 1 -maxdepth 1 -type d | sort); do
-  printf '| %s | %s | %s | %s | %s |\n' "$(basename "$d")" \
+  printf '| %s | %s | %s | %s | %s | %s |\n' "$(basename "$d")" \
     "$(json_block "$d/plan.json" summary | grep -o '"objects": [0-9]*' | grep -o '[0-9]*')" \
     "$(json_block "$d/plan.json" summary | grep -o '"planned": [0-9]*' | grep -o '[0-9]*')" \
+    "$(json_block "$d/plan.json" summary | grep -o '"unknown": [0-9]*' | grep -o '[0-9]*')" \
     "$(tail -1 "$d/check.txt" | tr '|' '/')" \
     "$(grep -o '"max_error_m": [0-9.e-]*' "$d/grasp-errors.json" | awk '{print $2}')"
 done)
 
 Plans with every IK solution and the chosen joint angles per waypoint: \`$results/grasp/*/plan.json\`.
+
+## Every segment, end to end (Table II scenes)
+The tables above classify only the segments that match a ground-truth object. Here every segment of
+the scenes is classified as a user would, without labels, and scored end to end (\`ccvfh-eval
+end-to-end\`, docs/scenes.md, "Every segment"): a segment is a true positive when it matches an object
+of the class it was given, any other segment given a class a false positive, a segment called unknown
+neither. The models know only the objects (no example of the room): each rejects by its novelty score
+at its default threshold (0.01).
+
+| training | precision | recall | F1 | segments called unknown |
+|---|---|---|---|---|
+$(for t in $(cd "$results/table2" && ls -d */ | tr -d /); do
+  m=$results/table2/$t/end-to-end-open/metrics.json
+  [[ -f $m ]] || continue
+  printf '| %s | %s | %s | %s | %s |\n' "$t" "$(e2e "$m" precision)" "$(e2e "$m" recall)" "$(e2e "$m" f1)" \
+    "$(json_block "$m" segments | grep -o '"unknown": [0-9]*' | grep -o '[0-9]*')"
+done)
+
+Per class and the curve over thresholds: \`$results/table2/*/end-to-end-open/table.md\`, \`metrics.json\`.
+EOT
+if [[ -d $results/table2/open-set ]]; then
+  cat <<EOT
+
+### Open-set check: scenes with objects of no class
+Scenes of another seed with two distractors each (a book, a vase, a tin, a pencil case: \`ccvfh-synth
+scenes --distractors 2\`), every segment classified the same way:
+
+| training | distractor segments called unknown | precision | recall | F1 |
+|---|---|---|---|---|
+$(for t in $(cd "$results/table2" && ls -d */ | tr -d /); do
+  m=$results/table2/$t/open-set/metrics.json
+  [[ -f $m ]] || continue
+  printf '| %s | %s of %s | %s | %s | %s |\n' "$t" "$(sed -n '/"distractors"/,/}/p' "$m" | grep -o '"rejected": [0-9]*' | grep -o '[0-9]*')" \
+    "$(sed -n '/"distractors"/,/}/p' "$m" | grep -o '"segments": [0-9]*' | grep -o '[0-9]*')" \
+    "$(e2e "$m" precision)" "$(e2e "$m" recall)" "$(e2e "$m" f1)"
+done)
+
+The four classes' F1 there, per training: \`$results/table2/*/open-set/table.md\`.
+EOT
+fi
+cat <<EOT
 
 ## Real scenes (Washington RGB-D Scenes v1, table_1)
 EOT
@@ -113,5 +160,30 @@ else
   echo
   echo "Frames 63-125 are not present: no held-out figure (they are kept apart for scoring)."
 fi
+cat <<EOT
+
+### Every segment, end to end
+Every segment classified as a user would, without labels (docs/scenes.md, "Every segment"): (a) a known
+room, the model also learnt the training frames' unmatched segments as the class unknown; (b) a room
+never seen, the objects' own model and its novelty score.
+
+| row | frames | descriptor | precision | recall | F1 |
+|---|---|---|---|---|---|
+$(for where in cv/ ""; do
+  for row in end-to-end end-to-end-open; do
+    for d in cvfh color-cvfh; do
+      m=$scenes/$d/${where}$row/metrics.json
+      [[ -f $m ]] || continue
+      printf '| %s | %s | %s | %s | %s | %s |\n' "$([[ $row == end-to-end ]] && echo "(a) known room" || echo "(b) room never seen")" \
+        "$([[ -n $where ]] && echo "1-62, blocked CV" || echo "63-125, held out")" "$d" \
+        "$(e2e "$m" precision)" "$(e2e "$m" recall)" "$(e2e "$m" f1)"
+    done
+  done
+done)
+
+Per class: \`$scenes/color-cvfh/cv/end-to-end/table.md\`, \`$scenes/color-cvfh/cv/end-to-end-open/table.md\`.
+EOT
 echo
-echo "Overlay with the predicted classes: \`$(ls "$scenes"/overlay-frame*.png 2>/dev/null | head -1)\`."
+echo "Overlay with the predicted classes of the matched objects: \`$(ls "$scenes"/overlay-frame*.png 2>/dev/null | grep -v end-to-end | head -1)\`;"
+echo "every segment, the unknown ones in grey: \`$(ls "$scenes"/overlay-frame*-end-to-end.png 2>/dev/null | head -1)\`,"
+echo "\`$(ls "$scenes"/overlay-frame*-end-to-end-open.png 2>/dev/null | head -1)\`."

@@ -98,24 +98,30 @@ Comparison buildComparison(const std::vector<ComparisonColumn>& ours, const std:
       if (!have(key)) rows.emplace_back(key, displayClassName(key));
 
   Comparison out;
-  if (paper) out.markdown += "Published numbers: " + paper->title + " (data-manifests/paper-results.json).\n\n";
-  std::string head = "| |", rule = "|---|", csv_head = "class";
-  for (const auto* c : cols)
+  const std::string intro =
+      paper ? "Published numbers: " + paper->title + " (data-manifests/paper-results.json).\n\n" : std::string();
+  std::string head = "| |", rule = "|---|", csv_head = "class", f1_head = "| F1 |", f1_rule = "|---|";
+  for (const auto* c : cols) {
     for (const char* m : {"Recall", "Precision", "Accuracy", "F1-score"}) {
       head += " " + c->name + " " + m + " |";
       rule += "---|";
       csv_head += "," + c->name + " " + m;
     }
-  out.markdown += head + "\n" + rule + "\n";
+    f1_head += " " + c->name + " |";
+    f1_rule += "---|";
+  }
+  out.markdown = intro + head + "\n" + rule + "\n";
   out.csv = csv_head + "\n";
+  out.f1_markdown = intro + f1_head + "\n" + f1_rule + "\n";
   for (const auto& [key, printed] : rows) {
-    std::string line = "| " + printed + " vs. all |", csv = printed + " vs. all";
+    std::string line = "| " + printed + " vs. all |", csv = printed + " vs. all", f1_line = "| " + printed + " |";
     if (csv.find(',') != std::string::npos) csv = "\"" + csv + "\"";
     for (const auto* c : cols) {
       const auto it = c->by_class.find(key);
       if (it == c->by_class.end()) {
         line += " - | - | - | - |";
         csv += ",,,,";
+        f1_line += " - |";
         continue;
       }
       const Scores4& s = it->second;
@@ -123,9 +129,11 @@ Comparison buildComparison(const std::vector<ComparisonColumn>& ours, const std:
               " | " + formatF1(s.f1) + " |";
       csv += "," + csvNumber(s.recall) + "," + csvNumber(s.precision) + "," + csvNumber(s.accuracy) + "," +
              csvNumber(s.f1);
+      f1_line += " " + formatF1(s.f1) + " |";
     }
     out.markdown += line + "\n";
     out.csv += csv + "\n";
+    out.f1_markdown += f1_line + "\n";
   }
   return out;
 }

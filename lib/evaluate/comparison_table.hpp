@@ -42,8 +42,9 @@ struct PaperTable {
 PaperTable readPaperTable(const std::filesystem::path& file, const std::string& table);
 
 struct Comparison {
-  std::string markdown;
+  std::string markdown;     // every score of every column (comparison.md)
   std::string csv;
+  std::string f1_markdown;  // F1 alone, one column per descriptor (comparison-f1.md): a table to read
 };
 
 // Rows: the first input's classes in its order, then classes only the others or the paper have.

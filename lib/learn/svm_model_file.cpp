@@ -58,8 +58,11 @@ std::vector<double> readDoubles(const cv::FileNode& n) {
 void saveClassifier(const fs::path& path, const SvmClassifier& m) {
   // In memory first, then one atomic write: FileStorage picks the format from the name, and the
   // temporary name of io::writeAtomicVia would lose the extension.
+  // Number arrays as base64 (FileStorage's own encoding, read back transparently): a Color-CVFH
+  // model with its novelty rows is about 300,000 numbers, a third of the text and of the parse
+  // time that every ccvfh-eval classify pays at start-up.
   cv::FileStorage f(isJson(path) ? ".json" : ".yml",
-                    cv::FileStorage::WRITE | cv::FileStorage::MEMORY |
+                    cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::BASE64 |
                         (isJson(path) ? cv::FileStorage::FORMAT_JSON : cv::FileStorage::FORMAT_YAML));
   f << "opencv_ml_svm" << "{";
   m.svm->write(f);

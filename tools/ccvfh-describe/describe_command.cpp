@@ -8,6 +8,7 @@
 #include "io/feature_table.hpp"
 #include "io/input_error.hpp"
 #include "matched_segments.hpp"
+#include "size_gate.hpp"
 #include "output_file.hpp"
 #include "progress_bar.hpp"
 #include "tool_runner.hpp"
@@ -25,6 +26,9 @@ void addDescribeOptions(CLI::App& app, DescribeFlags& f) {
   app.add_flag("--strict", f.batch.strict, "stop (exit 2) at an unusable cloud instead of skipping it");
   app.add_option("--matched", f.matched, "truth CSVs (ccvfh-dataset label-segments/label-boxes): describe only the "
                                          "segments matched there, labelled with their class");
+  app.add_option("--max-extent", f.max_extent, "metres: leave out segments whose box has a longer side (larger than "
+                                               "any object to be known: blinds, walls); 0 describes all")
+      ->capture_default_str();
   app.add_option("--partial-views", f.partial_views, "K: also describe K partial views of every input (a side or "
                                                      "the lower part cut away, as a neighbour hides it), rows "
                                                      "<id>#view<k>; for training sets")->capture_default_str();
@@ -75,6 +79,10 @@ int runDescribe(DescribeFlags& f) {
   auto items = d::collectInputs(f.inputs, f.label);
   if (!f.matched.empty())
     spdlog::info("--matched: {} unmatched segments left out", keepMatchedSegments(items, f.matched));
+  if (!(f.max_extent >= 0)) throw io::InputError("--max-extent must be a size in metres >= 0 (0: no limit)");
+  if (f.max_extent > 0)
+    spdlog::info("--max-extent: {} segments larger than {} m left out", dropLargeSegments(items, f.max_extent),
+                 f.max_extent);
   nlohmann::json extra = {{"tool", "ccvfh-describe"}, {"skipped", nlohmann::json::array()}};
   if (f.partial_views < 0 || f.partial_views > 20) throw io::InputError("--partial-views must be in [0, 20]");
   if (f.partial_views > 0) {

@@ -18,6 +18,7 @@ struct DescribeFlags {
   std::filesystem::path output;
   std::string label, shard;
   std::vector<std::string> matched;
+  double max_extent = 0;  // --max-extent: 0 describes every segment
   std::vector<std::string> also_output;  // DESCRIPTOR=CSV, parts of --descriptor from the same pass
   int partial_views = 0;
   describe::BatchOptions batch;

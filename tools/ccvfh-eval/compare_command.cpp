@@ -31,7 +31,8 @@ int runCompare(CompareArgs& a) {
   const std::filesystem::path dir(a.output);
   io::writeFileAtomic(dir / "comparison.md", "# Comparison\n\n" + table.markdown);
   io::writeFileAtomic(dir / "comparison.csv", table.csv);
-  spdlog::info("wrote {} and {}", (dir / "comparison.md").string(), (dir / "comparison.csv").string());
+  io::writeFileAtomic(dir / "comparison-f1.md", table.f1_markdown);
+  spdlog::info("wrote {}, {} and comparison-f1.md", (dir / "comparison.md").string(), (dir / "comparison.csv").string());
   return 0;
 }
 
@@ -43,7 +44,7 @@ EvalCommand addCompareCommand(CLI::App& parent) {
   EvalCommand c;
   c.app = parent.add_subcommand("compare", "Put metrics.json files side by side in the paper's table layout");
   c.app->add_option("METRICS.json", args->metrics, "metrics.json files from ccvfh-eval classify")->required();
-  c.app->add_option("--output", args->output, "Folder for comparison.md and comparison.csv")->required();
+  c.app->add_option("--output", args->output, "Folder for comparison.md, comparison.csv and comparison-f1.md (F1 alone)")->required();
   c.app->add_option("--names", args->options.names, "Column names, comma separated (default: descriptor names)")
       ->delimiter(',');
   c.app->add_option("--paper", args->paper, "Add the paper's published numbers: table1 or table2");

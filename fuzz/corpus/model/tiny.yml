@@ -14,27 +14,37 @@ opencv_ml_svm:
       rows: 2
       cols: 1
       dt: i
-      data: [ 0, 1 ]
+      data: !!binary |
+         MWkgICAgICAgICAgICAgICAgICAgICAgAAAAAAEAAAA=
    class_weights: !!opencv-matrix
       rows: 2
       cols: 1
       dt: d
-      data: [ 1., 1. ]
+      data: !!binary |
+         MWQgICAgICAgICAgICAgICAgICAgICAgAAAAAAAA8D8AAAAAAADwPw==
    sv_total: 6
    support_vectors:
-      - [ -8.95533442e-01, -1.09454095e+00 ]
-      - [ -1.09454095e+00, -8.95533442e-01 ]
-      - [ -8.95533442e-01, -8.95533442e-01 ]
-      - [ 8.95533442e-01, 8.95533442e-01 ]
-      - [ 1.09454095e+00, 8.95533442e-01 ]
-      - [ 8.95533442e-01, 1.09454095e+00 ]
+      - !!binary |
+         ZiAgICAgICAgICAgICAgICAgICAgICAgrkFlv+sZjL8=
+      - !!binary |
+         ZiAgICAgICAgICAgICAgICAgICAgICAg6xmMv65BZb8=
+      - !!binary |
+         ZiAgICAgICAgICAgICAgICAgICAgICAgrkFlv65BZb8=
+      - !!binary |
+         ZiAgICAgICAgICAgICAgICAgICAgICAgrkFlP65BZT8=
+      - !!binary |
+         ZiAgICAgICAgICAgICAgICAgICAgICAg6xmMP65BZT8=
+      - !!binary |
+         ZiAgICAgICAgICAgICAgICAgICAgICAgrkFlP+sZjD8=
    decision_functions:
       -
          sv_count: 6
          rho: -8.3131201575326052e-17
-         alpha: [ 1.0418568640678078e-01, 1.0292501229154349e-01, 1.,
-             -1., -1.0812161886454451e-01, -9.8989079833779900e-02 ]
-         index: [ 0, 1, 2, 3, 4, 5 ]
+         alpha: !!binary |
+            ZCAgICAgICAgICAgICAgICAgICAgICAgVBTUw+mruj8wirspS1m6PwAAAAAAAPA/
+            AAAAAAAA8L8XiAPB2627v3cWjCxZV7m/
+         index: !!binary |
+            aSAgICAgICAgICAgICAgICAgICAgICAgAAAAAAEAAAACAAAAAwAAAAQAAAAFAAAA
 ccvfh:
    format: ccvfh-model/3
    descriptor: t
@@ -101,9 +111,9 @@ ccvfh:
                rows: 4
                cols: 2
                dt: f
-               data: [ -1.09454095e+00, -1.09454095e+00, -8.95533442e-01,
-                   -1.09454095e+00, -1.09454095e+00, -8.95533442e-01,
-                   -8.95533442e-01, -8.95533442e-01 ]
+               data: !!binary |
+                  MWYgICAgICAgICAgICAgICAgICAgICAg6xmMv+sZjL+uQWW/6xmMv+sZjL+uQWW/
+                  rkFlv65BZb8=
             calibration:
                - 1.9900751113891602e-01
                - 1.9900751113891602e-01
@@ -114,12 +124,12 @@ ccvfh:
                rows: 4
                cols: 2
                dt: f
-               data: [ 8.95533442e-01, 8.95533442e-01, 1.09454095e+00,
-                   8.95533442e-01, 8.95533442e-01, 1.09454095e+00,
-                   1.09454095e+00, 1.09454095e+00 ]
+               data: !!binary |
+                  MWYgICAgICAgICAgICAgICAgICAgICAgrkFlP65BZT/rGYw/rkFlP65BZT/rGYw/
+                  6xmMP+sZjD8=
             calibration:
                - 1.9900751113891602e-01
                - 1.9900751113891602e-01
                - 1.9900751113891602e-01
                - 1.9900751113891602e-01
-   content_checksum: "fnv1a64:591f2b8bdb09ca84"
+   content_checksum: "fnv1a64:3c4b2af87680e424"

@@ -45,6 +45,10 @@ TEST(Comparison, SideBySideInThePapersLayout) {
   EXPECT_EQ(with_paper.csv.substr(with_paper.csv.find('\n') + 1, 14), "Apple vs. all,");
   EXPECT_NE(with_paper.markdown.find("| 0.33 | 100% | 100% | 100% | 1 | 71.43% | 85.71% | 93.25% | 0.78 |"),
             std::string::npos) << with_paper.markdown;
+  // The F1 table: one column per descriptor, ours then the paper's.
+  EXPECT_EQ(plain.f1_markdown, "| F1 | CVFH | Color-CVFH |\n|---|---|---|\n| Apple | 0.33 | 1 |\n| Cereal box | 1 | - |\n");
+  EXPECT_NE(with_paper.f1_markdown.find("| Apple | 0.33 | 1 | 0.78 | 1 |"), std::string::npos) << with_paper.f1_markdown;
+  EXPECT_EQ(with_paper.f1_markdown.rfind("Published numbers: ", 0), 0u);
 }
 
 TEST(Comparison, OptionsAreChecked) {
