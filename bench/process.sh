@@ -4,7 +4,7 @@
 # median wall time and the ratio. Then 150 Table II scenes segmented by one ccvfh-segment call, and
 # the whole chain on one real Washington table_1 frame: segment, describe, classify and grasp (four
 # processes) against the chain a PCL user writes (bench/process/pcl_user_chain.cpp: the tutorial
-# segmentation, stock CVFH per cluster, the same SVM), both with models trained on frames 1-30.
+# segmentation, stock CVFH per cluster, the same SVM), both with models trained on frames 33-62.
 #   bench/process.sh [BUILD_DIR] [RUNS]
 # Needs ../shared/data/real (a mOSD frame and the Washington banana). BASELINE_BATCH=1 also runs the
 # tutorial program once over the 150 scenes (about two and a half minutes).
@@ -53,7 +53,8 @@ tutorial_full() { "$base/pcl_tutorial_segment" "$frame" "$work/tutf.$1" 0; }
 ours_describe() { "$bin/ccvfh-describe" -q "$banana" --output "$work/f.$1.csv"; }
 pcl_describe() { "$base/pcl_cvfh_describe" "$banana" "$work/p.$1.csv"; }
 ours_batch() { "$bin/ccvfh-segment" -q "$work"/scenes/scene_???.pcd --jobs 2 --output "$work/batch.$1"; }
-# The chain: frame 32 (the blinds, the sill and the robot's cables in view), models of frames 1-30.
+# The chain: frame 32 (the blinds, the sill and the robot's cables in view), models of frames 33-62
+# (every class has three examples or more there; frames 1-31 hold one flashlight).
 # Ours leaves segments larger than 0.5 m undescribed (--max-extent; the largest labelled object of
 # frames 1-62 is 0.31 m), as a user who knows the size of their objects would.
 chain_frame=$table/table_1_32.png
@@ -66,6 +67,9 @@ ours_chain() {
       --robot "$work/robot.json" --output "$o/plan.json"
 }
 pcl_chain() { "$base/pcl_user_chain" "$chain_frame" "${chain_frame%.png}_depth.png" "$work/models/cvfh/model.yml" >"$work/pc.$1"; }
+pcl_chain_full() {
+  "$base/pcl_user_chain" "$chain_frame" "${chain_frame%.png}_depth.png" "$work/models/cvfh/model.yml" 0 >"$work/pcf.$1"
+}
 tutorial_batch() {
   local s
   for s in "$work"/scenes/scene_???.pcd; do "$base/pcl_tutorial_segment" "$s" "$work/tb.$1/$(basename "$s" .pcd)"; done
@@ -89,9 +93,11 @@ else
   row "segment 150 Table II scenes (--jobs 2)" "$a" "-" "-"
 fi
 mkdir -p "$work/frames"
-for n in $(seq 1 30); do cp "$table/table_1_$n.png" "$table/table_1_${n}_depth.png" "$work/frames/"; done
-BIN=$bin TRAIN_FRAMES=1-30 TEST_FRAMES=31-31 CV_BLOCK=0 JOBS=2 "$root/scripts/scenes-table.sh" "$work/frames" \
+for n in $(seq 33 62); do cp "$table/table_1_$n.png" "$table/table_1_${n}_depth.png" "$work/frames/"; done
+BIN=$bin TRAIN_FRAMES=33-62 TEST_FRAMES=32-32 CV_BLOCK=0 JOBS=2 "$root/scripts/scenes-table.sh" "$work/frames" \
   "$real/wrgbd-scenes/table_1.mat" "$work/models" >/dev/null 2>&1 || { echo "process: training the chain's models failed" >&2; exit 1; }
 "$bin/ccvfh-grasp" -q --print-robot ur5 --output "$work/robot.json"
 a=$(median_ms "$runs" ours_chain); b=$(median_ms "$runs" pcl_chain)
 row "whole chain, one table_1 frame (4 processes)" "$a" "$b" "$(ratio "$a" "$b")x"
+a=$(median_ms "$runs" ours_chain); b=$(median_ms 3 pcl_chain_full)
+row "  the same, PCL chain at full resolution" "$a" "$b" "$(ratio "$a" "$b")x"

@@ -5,9 +5,11 @@
 // (tutorial_steps.hpp, 1 cm voxel grid), stock CVFH per cluster, and the same SVM as ccvfh's: the
 // opencv_ml_svm node and the standardisation of a CVFH model.yml written by ccvfh-train, read with
 // cv::FileStorage. Prints one line per cluster: its centroid (the paper's grasp point) and class.
-//   pcl_user_chain COLOUR.png DEPTH.png CVFH_MODEL.yml
+// LEAF as in pcl_tutorial_segment: 0 runs the same steps on the full-resolution frame.
+//   pcl_user_chain COLOUR.png DEPTH.png CVFH_MODEL.yml [LEAF]
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
@@ -19,9 +21,18 @@
 #include "tutorial_steps.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: pcl_user_chain COLOUR.png DEPTH.png CVFH_MODEL.yml\n");
+  if (argc != 4 && argc != 5) {
+    std::fprintf(stderr, "usage: pcl_user_chain COLOUR.png DEPTH.png CVFH_MODEL.yml [LEAF]\n");
     return 2;
+  }
+  float leaf = 0.01f;
+  if (argc == 5) {
+    char* end = nullptr;
+    leaf = std::strtof(argv[4], &end);
+    if (end == argv[4] || *end != '\0' || !(leaf >= 0)) {
+      std::fprintf(stderr, "pcl_user_chain: LEAF '%s' is not a size in metres (0 for no voxel grid)\n", argv[4]);
+      return 2;
+    }
   }
   ccvfh::io::RasterImage colour, depth;
   try {
@@ -64,7 +75,7 @@ int main(int argc, char** argv) {
   }
 
   tutorial::Cloud::Ptr filtered;
-  for (const auto& cluster : tutorial::clusters(cloud, 0.01f, filtered)) {
+  for (const auto& cluster : tutorial::clusters(cloud, leaf, filtered)) {
     pcl::PointCloud<pcl::PointXYZ> object;
     double cx = 0, cy = 0, cz = 0;
     for (int i : cluster.indices) {
