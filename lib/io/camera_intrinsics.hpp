@@ -18,6 +18,16 @@ struct CameraIntrinsics {
   // When non-zero, the images must have this size (a guard against the wrong camera file).
   std::uint32_t width = 0, height = 0;
 
+  // Pixel (u, v) (0-based) with raw depth `raw` > 0 as a point of the optical frame. Every reader
+  // of depth images goes through here, so that one pixel is one point, bit for bit, whichever
+  // file it came from (a crop and its full frame, say).
+  void backProject(double u, double v, std::uint16_t raw, float& x, float& y, float& z) const {
+    const double d = raw / depth_scale;
+    x = static_cast<float>((u - cx) * d / fx);
+    y = static_cast<float>((v - cy) * d / fy);
+    z = static_cast<float>(d);
+  }
+
   // Throws InputError naming `source` when a value is unusable (f <= 0, depth_scale <= 0, ...).
   void check(const std::filesystem::path& source) const;
   nlohmann::json toJson() const;

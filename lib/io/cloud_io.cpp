@@ -18,6 +18,7 @@
 #include "io/input_error.hpp"
 #include "io/pcd_header.hpp"
 #include "io/rgbd_pair.hpp"
+#include "io/washington_images.hpp"
 
 namespace ccvfh::io {
 namespace fs = std::filesystem;
@@ -224,7 +225,12 @@ std::uint32_t readBits32(const unsigned char* p, const PcdField& f) {
 }  // namespace
 
 LoadedCloud loadCloud(const fs::path& path, const LoadOptions& options) {
-  if (isColourImagePath(path)) return loadRgbdPair(path, options.depth, options.camera);
+  if (isColourImagePath(path)) {
+    // An explicit depth image makes any colour image the half of a pair, a Washington frame too.
+    const WashingtonImageForm form = options.depth.empty() ? washingtonImageForm(path) : WashingtonImageForm::kNone;
+    if (form != WashingtonImageForm::kNone) return loadWashingtonImages(path, form, options.camera);
+    return loadRgbdPair(path, options.depth, options.camera);
+  }
   return parseCloud(readFileBytes(path, "PCD file"), path.string());
 }
 

@@ -21,13 +21,15 @@ struct LoadedCloud {
   bool has_color = false;          // false: every point is painted white (255,255,255)
   bool has_labels = false;         // a "label" field was present (mOSD ground truth)
   std::vector<std::uint32_t> labels;  // per point, same order as cloud, when has_labels
-  bool has_pixels = false;         // Washington imX/imY were present
+  bool has_pixels = false;         // Washington imX/imY were present, or the frame pixels of a
+                                   // Washington image frame (washington_images.hpp)
   std::vector<std::int32_t> pixel_x, pixel_y;  // per point, when has_pixels
-  std::string format;              // "pcd", "washington-pcd" or "rgbd-pair"
+  std::string format;              // "pcd", "washington-pcd", "rgbd-pair", "washington-crop" or
+                                   // "washington-frame" (washington_images.hpp)
   std::string frame_conversion;    // "none", "washington (x, y, z) -> optical (x, -z, y)" or
                                    // "depth image -> optical (pinhole)"
-  std::filesystem::path depth_image;  // "rgbd-pair": the depth half
-  CameraIntrinsics camera;            // "rgbd-pair": the camera that turned it into points
+  std::filesystem::path depth_image;  // "rgbd-pair" and the Washington images: the depth image
+  CameraIntrinsics camera;            // the same: the camera that turned it into points
   std::size_t finite_points = 0;
 };
 
@@ -38,7 +40,8 @@ struct LoadOptions {
 };
 
 // Loads any supported PCD into XYZRGB, or, for a .png/.jpg/.jpeg path, the RGB-D pair it is the
-// colour half of (io::loadRgbdPair). Organised clouds keep width x height; invalid points are
+// colour half of (io::loadRgbdPair); a Washington crop (<frame>_crop.png) or full frame with its
+// mask is the object's cloud (io::loadWashingtonImages), unless options.depth is given. Organised clouds keep width x height; invalid points are
 // NaN in x, y and z. Throws InputError (one line: file, what, what to do) for anything it cannot
 // read: missing, empty, truncated, garbage, no x/y/z fields.
 LoadedCloud loadCloud(const std::filesystem::path& path, const LoadOptions& options = {});

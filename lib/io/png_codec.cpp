@@ -1,5 +1,6 @@
 #include "io/png_codec.hpp"
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstring>
 #include <limits>
@@ -89,6 +90,19 @@ std::string decodeInto(std::string_view bytes, PngTarget target, RasterImage& ou
     rows.resize(height);
     for (png_uint_32 y = 0; y < height; ++y)
       rows[y] = reinterpret_cast<png_bytep>(out.words.data() + std::size_t{y} * width);
+  } else if (target == PngTarget::kMask8) {
+    if (type != PNG_COLOR_TYPE_GRAY && type != PNG_COLOR_TYPE_GRAY_ALPHA) {
+      png_destroy_read_struct(&png, &info, nullptr);
+      return "has colour channels, not a single-channel mask";
+    }
+    if (depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+    if (depth == 16) png_set_strip_16(png);
+    png_set_strip_alpha(png);
+    png_read_update_info(png, info);
+    out.channels = 1;
+    out.bytes.assign(std::size_t{width} * height, 0);
+    rows.resize(height);
+    for (png_uint_32 y = 0; y < height; ++y) rows[y] = out.bytes.data() + std::size_t{y} * width;
   } else {
     if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
     if (type == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
@@ -127,12 +141,13 @@ std::string encodeInto(const RasterImage& image, std::string& out) {
   }
   png_set_write_fn(png, &out, appendToString, flushNothing);
   png_set_compression_level(png, 6);
-  const bool wide = image.bit_depth == 16;
-  png_set_IHDR(png, info, image.width, image.height, wide ? 16 : 8,
+  const bool wide = image.bit_depth == 16, packed = image.bit_depth == 1;
+  png_set_IHDR(png, info, image.width, image.height, wide ? 16 : packed ? 1 : 8,
                image.channels == 3 ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   if (wide && hostIsLittleEndian()) png_set_swap(png);
+  if (packed) png_set_packing(png);  // one 0/1 byte per pixel in, eight pixels a byte in the file
   const std::size_t stride = std::size_t{image.width} * image.channels;
   for (std::uint32_t y = 0; y < image.height; ++y)  // libpng's API is not const
     rows[y] = wide ? reinterpret_cast<png_bytep>(const_cast<std::uint16_t*>(image.words.data() + y * stride))
@@ -167,6 +182,8 @@ std::string encodePng(const RasterImage& image) {
   const bool sized = image.bit_depth == 16 ? image.words.size() == samples : image.bytes.size() == samples;
   if ((image.channels != 1 && image.channels != 3) || image.width == 0 || image.height == 0 || !sized)
     throw InputError("encodePng: the image is empty or its size does not match its pixels (a bug)");
+  if (image.bit_depth == 1 && (image.channels != 1 || std::any_of(image.bytes.begin(), image.bytes.end(), [](std::uint8_t b) { return b > 1; })))
+    throw InputError("encodePng: a 1-bit image is one grey channel of 0 and 1 (a bug)");
   std::string out;
   const std::string error = encodeInto(image, out);
   if (!error.empty()) throw InputError("PNG encoding failed: " + error);

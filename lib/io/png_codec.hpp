@@ -13,7 +13,9 @@ namespace ccvfh::io {
 // What a reader should turn the file into.
 enum class PngTarget {
   kRgb8,    // colour: palette, grey and alpha are expanded or dropped; 16-bit is reduced to 8
-  kDepth16  // depth: must be a single-channel 16-bit PNG; kept exactly
+  kDepth16, // depth: must be a single-channel 16-bit PNG; kept exactly
+  kMask8    // a mask: one grey channel of any bit depth, into 0..255 bytes (a 1-bit mask's 1 reads
+            // 255: libpng scales the sample up); colour channels are refused, an alpha is dropped
 };
 
 // Decodes the PNG held in `bytes`; `name` is used in error messages. Throws InputError (one line)
@@ -22,7 +24,8 @@ RasterImage decodePng(std::string_view bytes, const std::string& name, PngTarget
 RasterImage readPng(const std::filesystem::path& path, PngTarget target);
 
 // Encodes RGB (channels 3) or grey (channels 1), 8-bit from `bytes` or, with bit_depth 16, from
-// `words` (a depth image, say). The output depends only on the pixels
+// `words` (a depth image, say); grey with bit_depth 1 takes `bytes` of 0 and 1 (a mask, as the
+// Washington RGB-D release stores them). The output depends only on the pixels
 // (fixed zlib level, no time chunk), so the same image gives the same bytes.
 std::string encodePng(const RasterImage& image);
 

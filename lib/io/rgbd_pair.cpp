@@ -79,10 +79,7 @@ LoadedCloud loadRgbdPair(const fs::path& colour, const fs::path& depth_given, co
         q.x = q.y = q.z = nan;
         continue;
       }
-      const double z = raw / camera.depth_scale;
-      q.x = static_cast<float>((u - camera.cx) * z / camera.fx);
-      q.y = static_cast<float>((v - camera.cy) * z / camera.fy);
-      q.z = static_cast<float>(z);
+      camera.backProject(u, v, raw, q.x, q.y, q.z);
       ++out.finite_points;
     }
   }
