@@ -108,7 +108,7 @@ std::vector<CapturePlan> planCaptures(const ObjectSetOptions& o, const std::vect
   return plans;
 }
 
-std::vector<WashingtonPoint> renderCapture(const ObjectSetOptions& o, const ObjectModel& m, const CapturePlan& plan) {
+WashingtonCrop renderCaptureImages(const ObjectSetOptions& o, const ObjectModel& m, const CapturePlan& plan) {
   const int video_index = plan.video == 1 ? 0 : plan.video == 2 ? 1 : 2;
   const VideoSetup setup = videoSetup(o, m, video_index);
   const double angle = setup.start_angle + 2 * kPi * (plan.frame - 1) / plan.frames_in_video;
@@ -130,7 +130,14 @@ std::vector<WashingtonPoint> renderCapture(const ObjectSetOptions& o, const Obje
   // right next to the object's silhouette stay in.
   Rng rng(combineSeed(seed, 0x6d61736bULL));
   std::uniform_real_distribution<double> coin(0.0, 1.0);
-  std::vector<WashingtonPoint> pts;
+  WashingtonCrop out;
+  out.x0 = fr.window.u0;
+  out.y0 = fr.window.v0;
+  out.width = fr.width();
+  out.height = fr.height();
+  out.depth = fr.depth;
+  out.rgb = fr.rgb;
+  out.mask.assign(fr.depth.size(), 0);
   for (int v = window.v0; v < window.v1; ++v)
     for (int u = window.u0; u < window.u1; ++u) {
       const std::size_t i = fr.index(u, v);
@@ -150,9 +157,22 @@ std::vector<WashingtonPoint> renderCapture(const ObjectSetOptions& o, const Obje
           }
         keep = near && c < 0.1;
       }
-      if (keep) pts.push_back(washingtonPoint(u, v, fr.depth[i], fr.rgb[i]));
+      out.mask[i] = keep ? 1 : 0;
     }
+  return out;
+}
+
+std::vector<WashingtonPoint> capturePoints(const WashingtonCrop& images) {
+  std::vector<WashingtonPoint> pts;
+  std::size_t i = 0;
+  for (int v = images.y0; v < images.y0 + images.height; ++v)
+    for (int u = images.x0; u < images.x0 + images.width; ++u, ++i)
+      if (images.mask[i]) pts.push_back(washingtonPoint(u, v, images.depth[i], images.rgb[i]));
   return pts;
+}
+
+std::vector<WashingtonPoint> renderCapture(const ObjectSetOptions& o, const ObjectModel& m, const CapturePlan& plan) {
+  return capturePoints(renderCaptureImages(o, m, plan));
 }
 
 nlohmann::json sensorDescription(const SensorModel& s, const Intrinsics& k) {
@@ -176,10 +196,14 @@ ObjectSetSummary generateObjectSet(const ObjectSetOptions& o, const io::Progress
   io::ensureDirectory(o.output);
   for (const auto& m : models) io::ensureDirectory(o.output / "rgbd-dataset" / m.category / m.instance);
   std::vector<std::size_t> points(plans.size(), 0);
+  const bool crops = o.form == "crop";
   io::parallelFor(plans.size(), o.jobs, [&](std::size_t i) {
-    const auto pts = renderCapture(o, models[plans[i].model], plans[i]);
+    const WashingtonCrop images = renderCaptureImages(o, models[plans[i].model], plans[i]);
+    const auto pts = capturePoints(images);
     points[i] = pts.size();
-    writeWashingtonPcd(o.output / plans[i].relative_path, pts);
+    const fs::path file = o.output / plans[i].relative_path;
+    if (crops) writeWashingtonCrop(file.parent_path(), file.stem().string(), images);
+    else writeWashingtonPcd(file, pts);
   }, progress);
 
   ObjectSetSummary sum;
@@ -198,8 +222,10 @@ ObjectSetSummary generateObjectSet(const ObjectSetOptions& o, const io::Progress
   }
   nlohmann::json manifest = {
       {"generator", "ccvfh-synth objects"},
-      {"format", "Washington RGB-D Object Dataset point-cloud release (Lai et al. 2011)"},
-      {"layout", "rgbd-dataset/<category>/<instance>/<instance>_<video>_<frame>.pcd"},
+      {"format", crops ? "Washington RGB-D Object Dataset cropped image release (Lai et al. 2011)"
+                       : "Washington RGB-D Object Dataset point-cloud release (Lai et al. 2011)"},
+      {"layout", crops ? "rgbd-dataset/<category>/<instance>/<instance>_<video>_<frame>_{crop,depthcrop,maskcrop}.png and _loc.txt"
+                       : "rgbd-dataset/<category>/<instance>/<instance>_<video>_<frame>.pcd"},
       {"videos", {{{"video", 1}, {"elevation_deg", 30}}, {{"video", 2}, {"elevation_deg", 45}}, {{"video", 4}, {"elevation_deg", 60}}}},
       {"frames", "frame f of F is the turntable at start + 360 deg * (f - 1) / F: one full turn per video"},
       {"options", o.toJson()},

@@ -1,8 +1,10 @@
 #pragma once
 // Turntable captures of single objects in the Washington RGB-D layout:
-// DIR/rgbd-dataset/<category>/<instance>/<instance>_<video>_<frame>.pcd, plus DIR/objects.json.
+// DIR/rgbd-dataset/<category>/<instance>/<instance>_<video>_<frame>.pcd, plus DIR/objects.json;
+// with form "crop", the cropped image release's four files per frame instead of the .pcd.
 #include <cstddef>
 #include <filesystem>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -10,6 +12,7 @@
 #include "synth/catalogue.hpp"
 #include "synth/kinect_model.hpp"
 #include "synth/synth_options.hpp"
+#include "synth/washington_crop_writer.hpp"
 #include "synth/washington_writer.hpp"
 
 namespace ccvfh::synth {
@@ -30,8 +33,12 @@ std::vector<ObjectModel> selectModels(const ObjectSetOptions& options);
 // Every capture, in a fixed order; independent of --jobs.
 std::vector<CapturePlan> planCaptures(const ObjectSetOptions& options, const std::vector<ObjectModel>& models);
 
-// Renders one capture: the masked object pixels plus the few support pixels a real mask lets
-// through. A pure function of (seed, model, video, frame).
+// Renders one capture as the image releases hold it: the rendered window of the frame (the crop)
+// and a mask of the object's pixels plus the few support pixels a real mask lets through. A pure function of (seed, model, video, frame).
+WashingtonCrop renderCaptureImages(const ObjectSetOptions& options, const ObjectModel& model, const CapturePlan& plan);
+
+// The same capture as the point-cloud release holds it: the mask's pixels in row order.
+std::vector<WashingtonPoint> capturePoints(const WashingtonCrop& images);
 std::vector<WashingtonPoint> renderCapture(const ObjectSetOptions& options, const ObjectModel& model, const CapturePlan& plan);
 
 struct ObjectSetSummary {

@@ -24,6 +24,7 @@ void ObjectSetOptions::check() const {
   if (max_instances < 0) throw io::InputError("--instances must be >= 0 (0: all)");
   if (lighting != "turntable" && lighting != "scene")
     throw io::InputError("--lighting must be turntable or scene, not \"" + lighting + "\"");
+  if (form != "pcd" && form != "crop") throw io::InputError("--form must be pcd or crop, not \"" + form + "\"");
   if (!(capture_distance[0] >= 0.3 && capture_distance[0] <= capture_distance[1] && capture_distance[1] <= 3.0))
     throw io::InputError("--capture-distance must be MIN MAX metres with 0.3 <= MIN <= MAX <= 3 (the Kinect's range)");
   if (jobs < 0 || jobs > 1024) throw io::InputError("--jobs must be between 0 (all cores) and 1024");
@@ -33,6 +34,7 @@ nlohmann::json ObjectSetOptions::toJson() const {
   nlohmann::json j = {{"seed", seed}, {"set", set}, {"categories", categories}, {"clouds_per_category", clouds_per_category},
                       {"frames_per_video", frames_per_video}, {"max_instances", max_instances}, {"small", small}};
   if (lighting != "turntable") j["lighting"] = lighting;  // the default set's objects.json stays as it was
+  if (form != "pcd") j["form"] = form;
   if (capture_distance != ObjectSetOptions{}.capture_distance) j["capture_distance"] = capture_distance;
   return j;
 }

@@ -23,6 +23,9 @@ struct ObjectSetOptions {
   bool small = false;                     // a tenth of the paper's numbers (84 per Table I category;
                                           // 10 per Table II class, 5 "others"), for tests and quick looks
   int jobs = 0;                           // threads; 0: all cores. Never changes the files
+  // pcd: the point-cloud release (<frame>.pcd); crop: the cropped image release (<frame>_crop.png,
+  // _depthcrop.png, _maskcrop.png, _loc.txt), the same captures
+  std::string form = "pcd";
   // turntable: the light of a capture session; scene: its direction drawn as ccvfh-synth scenes
   // draws it (issue 14's study: the scenes' light applied to the captures)
   std::string lighting = "turntable";

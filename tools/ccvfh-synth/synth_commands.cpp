@@ -34,6 +34,8 @@ SynthCommand addObjectsCommand(CLI::App& app) {
   sub->add_option("--capture-distance", opt->capture_distance,
                   "MIN MAX: camera distance to the object, metres, drawn per video (the scenes': 0.75 1.25)")
       ->capture_default_str();
+  sub->add_option("--form", opt->form, "pcd (the point-cloud release) or crop (the cropped images: _crop.png, "
+                                       "_depthcrop.png, _maskcrop.png, _loc.txt)")->capture_default_str();
   sub->add_option("--jobs", opt->jobs, "Threads (0: all cores); never changes the output")->capture_default_str();
   return {sub, [opt] {
             opt->check();

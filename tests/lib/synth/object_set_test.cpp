@@ -1,6 +1,7 @@
 #include "synth/object_set.hpp"
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -31,6 +32,36 @@ ObjectSetOptions small(const fs::path& out) {
   o.frames_per_video = 1;
   o.max_instances = 2;
   return o;
+}
+
+// The cropped form holds the same captures: per frame the same pixels, colours and (to the
+// millimetre depth and the two releases' focal lengths, 570.3422 and 570.3) the same points.
+TEST(ObjectSet, TheCropFormHoldsTheSameCapturesAsThePointClouds) {
+  test::ScratchDir dir;
+  ObjectSetOptions pcd = small(dir / "pcd"), crop = small(dir / "crop");
+  crop.form = "crop";
+  generateObjectSet(pcd);
+  generateObjectSet(crop);
+  EXPECT_EQ(io::readJsonFile(dir / "crop" / "objects.json")["options"]["form"], "crop");
+  std::size_t frames = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "pcd" / "rgbd-dataset")) {
+    if (e.path().extension() != ".pcd") continue;
+    const fs::path twin = dir / "crop" / fs::relative(e.path().parent_path(), dir / "pcd") / (e.path().stem().string() + "_crop.png");
+    const io::LoadedCloud a = io::loadCloud(e.path()), b = io::loadCloud(twin);
+    ASSERT_EQ(b.format, "washington-crop");
+    ASSERT_EQ(a.cloud->size(), b.cloud->size()) << twin;
+    EXPECT_EQ(a.pixel_x, b.pixel_x) << twin;
+    EXPECT_EQ(a.pixel_y, b.pixel_y) << twin;
+    for (std::size_t i = 0; i < a.cloud->size(); ++i) {
+      const auto &p = (*a.cloud)[i], &q = (*b.cloud)[i];
+      ASSERT_EQ(p.z, q.z) << twin << " point " << i;
+      ASSERT_NEAR(p.x, q.x, 1e-4f * std::abs(p.x) + 1e-6f) << twin << " point " << i;
+      ASSERT_NEAR(p.y, q.y, 1e-4f * std::abs(p.y) + 1e-6f) << twin << " point " << i;
+      ASSERT_TRUE(p.r == q.r && p.g == q.g && p.b == q.b) << twin << " point " << i;
+    }
+    ++frames;
+  }
+  EXPECT_EQ(frames, 12u);
 }
 
 TEST(ObjectSet, DefaultPlanGivesThePapersCloudCounts) {
