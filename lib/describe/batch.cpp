@@ -9,6 +9,7 @@
 #include "describe/partial_views.hpp"
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
+#include "io/washington_frame_files.hpp"
 
 namespace ccvfh::describe {
 namespace fs = std::filesystem;
@@ -21,16 +22,33 @@ bool isPcd(const fs::path& p) {
   return ext == ".pcd";
 }
 
+// A Washington image frame sorts where its point-cloud twin <frame>.pcd would: either release
+// lists the frames in one order, so Table I splits them alike.
+fs::path orderKey(const fs::path& file) {
+  return isPcd(file) ? file : file.parent_path() / (io::washingtonFrameName(file) + ".pcd");
+}
+
+// Folders, or the files that stand for a cloud: PCDs and Washington image frames.
 std::vector<fs::path> sortedEntries(const fs::path& dir, bool want_dirs) {
-  std::vector<fs::path> out;
+  std::vector<std::pair<fs::path, fs::path>> found;  // (order key, path)
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     std::error_code e2;
     const bool is_dir = it->is_directory(e2);
-    if (want_dirs ? is_dir : (!is_dir && isPcd(it->path()))) out.push_back(it->path());
+    const fs::path& p = it->path();
+    if (want_dirs ? is_dir : (!is_dir && (isPcd(p) || io::isWashingtonObjectFrame(p))))
+      found.emplace_back(want_dirs ? p : orderKey(p), p);
   }
   if (ec) throw io::InputError(dir, "cannot be listed: " + ec.message(), "check the permissions");
-  std::sort(out.begin(), out.end());
+  std::sort(found.begin(), found.end());
+  std::vector<fs::path> out;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (i > 0 && found[i].first == found[i - 1].first)
+      throw io::InputError(dir, "holds one frame in two forms: " + found[i - 1].second.filename().string() + " and " +
+                                    found[i].second.filename().string(),
+                           "keep one release of the dataset (point clouds, crops or full frames) per folder");
+    out.push_back(found[i].second);
+  }
   return out;
 }
 
@@ -57,7 +75,7 @@ void addSegments(const fs::path& dir, std::vector<DescribeItem>& out) {
   for (auto& [key, item] : items) out.push_back(std::move(item));
 }
 
-// <root>/<category>/<instance>/<file>.pcd; returns false when the folder is not laid out so.
+// <root>/<category>/<instance>/<file>.pcd (or the frames' images); returns false when the folder is not laid out so.
 bool addWashington(const fs::path& root, std::vector<DescribeItem>& out) {
   const std::size_t before = out.size();
   for (const auto& category : sortedEntries(root, true))
@@ -89,7 +107,7 @@ std::vector<DescribeItem> collectInputs(const std::vector<fs::path>& inputs, con
         if (!files.empty()) {
           for (const auto& f : files) out.push_back({f, f.string(), ""});
         } else if (!addWashington(in, out)) {
-          throw io::InputError(in, "holds no .pcd file, no segments.json and no <category>/<instance>/*.pcd",
+          throw io::InputError(in, "holds no .pcd file or Washington image frame, no segments.json and no <category>/<instance>/ of them",
                                "pass PCD files, a folder of them, a segments folder or a Washington-layout dataset");
         }
       }

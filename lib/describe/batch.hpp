@@ -14,7 +14,7 @@
 namespace ccvfh::describe {
 
 struct DescribeItem {
-  std::filesystem::path file;  // the PCD to read
+  std::filesystem::path file;  // the PCD (or Washington image frame) to read
   std::string id;              // features.csv id: the file path, or <input.path>#<id> for segments
   std::string label;           // category (Washington layout), --label, or empty
   int view = 0;                // > 0: a partial view of the file (partial_views.hpp), cut by its id
@@ -25,6 +25,9 @@ struct DescribeItem {
 //  - a folder with segments.json       -> its objects (ids <input.path>#<id>)
 //  - a folder with .pcd files in it    -> those files
 //  - a folder <root>/<category>/<instance>/*.pcd (Washington layout) -> labels = category
+// Wherever a .pcd is taken, so is a Washington image frame (a crop's <frame>_crop.png, a full
+// frame's <frame>.png with its mask), sorted where its <frame>.pcd would be; a folder holding one
+// frame in two forms is an InputError.
 // `label` (if not empty) labels every item that has no label of its own. Throws InputError for
 // a missing path, a folder with nothing to describe, or a broken segments.json.
 std::vector<DescribeItem> collectInputs(const std::vector<std::filesystem::path>& inputs, const std::string& label);

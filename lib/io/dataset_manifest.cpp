@@ -6,6 +6,7 @@
 
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
+#include "io/washington_frame_files.hpp"
 
 namespace ccvfh::io {
 namespace fs = std::filesystem;
@@ -56,10 +57,16 @@ std::uint64_t requireCount(const nlohmann::json& j, const char* key, const fs::p
 }  // namespace
 
 bool parseWashingtonFileName(const std::string& name, std::string& instance, int& video, int& frame) {
-  // <instance>_<video>_<frame>.pcd, where <instance> is <category>_<n> and the category may hold '_'.
-  const std::string ext = ".pcd";
-  if (name.size() <= ext.size() || name.compare(name.size() - ext.size(), ext.size(), ext) != 0) return false;
-  const std::string stem = name.substr(0, name.size() - ext.size());
+  // <instance>_<video>_<frame>.pcd, where <instance> is <category>_<n> and the category may hold '_';
+  // the image releases name the same frame <...>_crop.png and <...>.png.
+  const auto hasSuffix = [&](const std::string& ext) {
+    return name.size() > ext.size() && name.compare(name.size() - ext.size(), ext.size(), ext) == 0;
+  };
+  std::size_t cut = 0;
+  for (const char* ext : {".pcd", "_crop.png", ".png"})
+    if (cut == 0 && hasSuffix(ext)) cut = std::char_traits<char>::length(ext);
+  if (cut == 0) return false;
+  const std::string stem = name.substr(0, name.size() - cut);
   const auto u2 = stem.rfind('_');
   if (u2 == std::string::npos || u2 == 0) return false;
   const auto u1 = stem.rfind('_', u2 - 1);
@@ -183,7 +190,7 @@ std::vector<SelectedCloud> selectWashingtonClouds(const DatasetManifest& m, cons
       throw InputError(cdir, "is missing", "fetch or generate the dataset first (see Makefile.datasets)");
     std::vector<SelectedCloud> all;
     for (const auto& e : fs::recursive_directory_iterator(cdir, ec)) {
-      if (!e.is_regular_file()) continue;
+      if (!e.is_regular_file() || !isWashingtonObjectFrame(e.path())) continue;
       SelectedCloud c;
       c.category = category;
       if (!parseWashingtonFileName(e.path().filename().string(), c.instance, c.video, c.frame)) continue;
@@ -199,6 +206,10 @@ std::vector<SelectedCloud> selectWashingtonClouds(const DatasetManifest& m, cons
       return std::make_tuple(instanceNumber(a.instance), a.instance, a.video, a.frame, a.path) <
              std::make_tuple(instanceNumber(b.instance), b.instance, b.video, b.frame, b.path);
     });
+    for (std::size_t i = 1; i < all.size(); ++i)
+      if (all[i].instance == all[i - 1].instance && all[i].video == all[i - 1].video && all[i].frame == all[i - 1].frame)
+        throw InputError(all[i].path, "is the same frame as " + all[i - 1].path.string() + " in another form",
+                         "keep one release of the dataset (point clouds, crops or full frames) per folder");
     if (m.selection_rule == "all" || m.per_category == 0) {
       out.insert(out.end(), all.begin(), all.end());
       continue;
@@ -221,8 +232,11 @@ void linkSelection(const std::vector<SelectedCloud>& clouds, const fs::path& dir
     const fs::path folder = staging / "rgbd-dataset" / c.category / c.instance;
     fs::create_directories(folder, ec);
     if (ec) throw InputError(folder, "cannot be created: " + ec.message(), "choose a writable output folder");
-    fs::create_symlink(fs::absolute(c.path), folder / c.path.filename(), ec);
-    if (ec) throw InputError(folder / c.path.filename(), "cannot be linked: " + ec.message(), "");
+    // An image frame is several files that its reader finds beside each other.
+    for (const auto& file : washingtonFrameFileList(c.path)) {
+      fs::create_symlink(fs::absolute(file), folder / file.filename(), ec);
+      if (ec) throw InputError(folder / file.filename(), "cannot be linked: " + ec.message(), "");
+    }
   }
   fs::remove_all(dir, ec);
   fs::rename(staging, dir, ec);

@@ -35,8 +35,8 @@ struct DatasetManifest {
 DatasetManifest loadDatasetManifest(const std::filesystem::path& path);
 DatasetManifest parseDatasetManifest(const nlohmann::json& j, const std::filesystem::path& path);
 
-// The clouds of a Washington-layout folder (…/rgbd-dataset/<category>/<instance>/<instance>_<video>_<frame>.pcd
-// or the folder rgbd-dataset itself), chosen as the manifest's selection says: per category,
+// The clouds of a Washington-layout folder (…/rgbd-dataset/<category>/<instance>/<instance>_<video>_<frame>.pcd,
+// or the frames of the image releases: washington_images.hpp; or the folder rgbd-dataset itself), chosen as the manifest's selection says: per category,
 // sorted by (instance number, video, frame), then `per_category` evenly spaced ones.
 // Throws InputError when a category has fewer clouds than asked.
 struct SelectedCloud {
@@ -51,7 +51,8 @@ std::vector<SelectedCloud> selectWashingtonClouds(const DatasetManifest& m, cons
 // reader sees exactly the selected clouds with their category labels.
 void linkSelection(const std::vector<SelectedCloud>& clouds, const std::filesystem::path& dir);
 
-// Parses "<instance>_<video>_<frame>.pcd" where instance may contain underscores (food_box_3).
+// Parses "<instance>_<video>_<frame>.pcd" where instance may contain underscores (food_box_3);
+// also the image releases' "<...>_crop.png" and "<...>.png" of the same frame.
 bool parseWashingtonFileName(const std::string& file_name, std::string& instance, int& video, int& frame);
 
 }  // namespace ccvfh::io

@@ -84,7 +84,7 @@ nlohmann::json segmentsJson(const SceneInput& input, const SegmentOptions& opt, 
                 {"finite_points", lc.finite_points},
                 {"format", lc.format},
                 {"frame_conversion", lc.frame_conversion}};
-  if (lc.format == "rgbd-pair") {
+  if (!lc.depth_image.empty()) {  // a cloud made from a depth image: RGB-D pairs, Washington frames
     j["input"]["depth_image"] = lc.depth_image.string();
     j["input"]["camera"] = lc.camera.toJson();
   }

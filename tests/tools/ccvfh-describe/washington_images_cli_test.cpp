@@ -1,0 +1,109 @@
+// The Washington cropped image release through the tools: ccvfh-synth writes it, ccvfh-dataset
+// selects and links it, ccvfh-describe reads it like the point-cloud release, and a bad frame is
+// one line and exit 2 (ccvfh-segment over many: skipped with a warning).
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "io/feature_table.hpp"
+#include "support/test_support.hpp"
+
+namespace ccvfh {
+namespace {
+namespace fs = std::filesystem;
+using test::runTool;
+using test::shellQuote;
+
+std::string q(const fs::path& p) { return shellQuote(p.string()); }
+
+// Two categories, one instance each, two frames per video: 6 captures per category.
+void synthesise(const fs::path& out, const std::string& form) {
+  const auto r = runTool("ccvfh-synth", "objects --output " + q(out) + " --seed 3 --categories apple,cereal_box --instances 1 "
+                                        "--frames-per-video 2 --form " + form);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+}
+
+std::size_t countFiles(const fs::path& dir, const std::string& suffix) {
+  std::size_t n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    n += name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  }
+  return n;
+}
+
+TEST(WashingtonImagesCli, TheCropFormOfASyntheticSetDescribesLikeItsPointCloudForm) {
+  test::ScratchDir dir;
+  synthesise(dir / "pcd", "pcd");
+  synthesise(dir / "crop", "crop");
+  EXPECT_EQ(countFiles(dir / "crop", ".pcd"), 0u);
+  for (const char* suffix : {"_crop.png", "_depthcrop.png", "_maskcrop.png", "_loc.txt"})
+    EXPECT_EQ(countFiles(dir / "crop", suffix), 12u) << suffix;
+  for (const char* form : {"pcd", "crop"}) {
+    const auto r = runTool("ccvfh-describe", q(dir / form / "rgbd-dataset") + " --output " + q(dir / (std::string(form) + ".csv")) + " -q");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const io::FeatureTable a = io::readFeatureTable(dir / "pcd.csv"), b = io::readFeatureTable(dir / "crop.csv");
+  ASSERT_EQ(a.rows(), 12u);
+  ASSERT_EQ(b.rows(), 12u);
+  EXPECT_EQ(a.labels, b.labels);
+  for (std::size_t i = 0; i < a.rows(); ++i) {
+    // Row i is the same frame: apple_1_1_1.pcd beside apple_1_1_1_crop.png.
+    const std::string frame = fs::path(a.ids[i]).stem().string();
+    EXPECT_EQ(fs::path(b.ids[i]).filename().string(), frame + "_crop.png");
+    // The two releases differ only by float rounding and the focal length (570.3422 in the
+    // point-cloud files, the depthToCloud 570.3 here): a few points move to a neighbouring
+    // bin, out of 800 units of mass in the 8 parts.
+    double l1 = 0;
+    for (std::size_t k = 0; k < a.dimension; ++k) l1 += std::abs(a.values[i * a.dimension + k] - b.values[i * b.dimension + k]);
+    EXPECT_LT(l1, 40.0) << frame;
+  }
+}
+
+TEST(WashingtonImagesCli, ASelectionOfCropsLinksEveryFileOfEachFrameAndDescribes) {
+  test::ScratchDir dir;
+  synthesise(dir / "crop", "crop");
+  test::writeText(dir / "m.json", R"({"manifest_version": 1, "name": "x", "kind": "washington-objects",
+    "source": "real", "description": "d", "videos": [1, 2, 4], "categories": [{"name": "apple"}, {"name": "cereal_box"}],
+    "selection": {"per_category": 4, "rule": "evenly-spaced"},
+    "split": {"train_per_category": 3, "test_per_category": 1, "seed": 3}})");
+  auto r = runTool("ccvfh-dataset", "select " + q(dir / "m.json") + " " + q(dir / "crop") + " --link-into " + q(dir / "sel"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 8) << r.out;
+  EXPECT_NE(r.out.find("apple_1_1_1_crop.png"), std::string::npos) << r.out;
+  EXPECT_EQ(countFiles(dir / "sel", "_crop.png"), 8u);
+  EXPECT_EQ(countFiles(dir / "sel", "_loc.txt"), 8u);
+  EXPECT_EQ(countFiles(dir / "sel", "_maskcrop.png"), 8u);
+  r = runTool("ccvfh-describe", q(dir / "sel" / "rgbd-dataset") + " --output " + q(dir / "f.csv") + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(io::readFeatureTable(dir / "f.csv").rows(), 8u);
+}
+
+TEST(WashingtonImagesCli, ABadCropIsOneLineAndExit2AndABatchOfScenesSkipsIt) {
+  test::ScratchDir dir;
+  synthesise(dir / "crop", "crop");
+  const fs::path inst = dir / "crop" / "rgbd-dataset" / "apple" / "apple_1";
+  fs::remove(inst / "apple_1_2_1_loc.txt");
+  auto r = runTool("ccvfh-describe", q(dir / "crop" / "rgbd-dataset") + " --output " + q(dir / "f.csv") + " -q");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find((inst / "apple_1_2_1_crop.png").string() + ": has no location file apple_1_2_1_loc.txt beside it"),
+            std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "f.csv"));
+
+  r = runTool("ccvfh-segment", q(inst / "apple_1_1_1_crop.png") + " " + q(inst / "apple_1_2_1_crop.png") + " --output " + q(dir / "seg"));
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("apple_1_2_1_crop.png: has no location file"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "seg" / "apple_1_1_1_crop" / "segments.json")) << r.err;
+
+  // One frame in two forms in one folder would be described twice.
+  test::writeText(inst / "apple_1_1_1.pcd", "");
+  r = runTool("ccvfh-describe", q(dir / "crop" / "rgbd-dataset") + " --output " + q(dir / "f.csv"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("holds one frame in two forms: apple_1_1_1.pcd and apple_1_1_1_crop.png"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace ccvfh
