@@ -32,26 +32,34 @@ std::string sha256(const fs::path& p) {
   return s;
 }
 
-// Makes mirror/<instance>.tar holding <instance>/<instance>_<video>_<frame>.pcd, as the release does.
-void makeTar(const fs::path& mirror, const std::string& instance, int clouds) {
+// Makes mirror/<instance>.tar holding <instance>/<instance>_<video>_<frame>.pcd, as the release does,
+// or with `crops` the cropped release's four files per frame (their content is not read here).
+void makeTar(const fs::path& mirror, const std::string& instance, int clouds, bool crops = false) {
   const fs::path src = mirror / "src" / instance;
   fs::create_directories(src);
-  for (int i = 1; i <= clouds; ++i) test::writeText(src / (instance + "_1_" + std::to_string(i) + ".pcd"), kCloud);
+  for (int i = 1; i <= clouds; ++i) {
+    const std::string frame = instance + "_1_" + std::to_string(i);
+    if (!crops) test::writeText(src / (frame + ".pcd"), kCloud);
+    else
+      for (const char* suffix : {"_crop.png", "_depthcrop.png", "_maskcrop.png", "_loc.txt"}) test::writeText(src / (frame + suffix), "x");
+  }
+  if (crops) test::writeText(src / (instance + "_1_1.pcd"), kCloud);  // a stray file of another release stays out
   ASSERT_EQ(sh("tar -cf " + shellQuote((mirror / (instance + ".tar")).string()) + " -C " +
                shellQuote((mirror / "src").string()) + " " + instance),
             0);
 }
 
-std::string makeCommand(const ScratchDir& dir) {
-  return std::string("make -s -C ") + shellQuote(CCVFH_SOURCE_DIR) + " -f Makefile.datasets wrgbd-table1 DATA=" +
-         shellQuote((dir / "data").string()) + " MANIFESTS=" + shellQuote((dir / "manifests").string()) +
-         " WRGBD_MIRROR=" + shellQuote((dir / "mirror").string()) + " BIN=" + shellQuote(CCVFH_TOOL_DIR) + " 2>" +
-         shellQuote((dir / "make.err").string());
+std::string makeCommand(const ScratchDir& dir, bool crops = false) {
+  return std::string("make -s -C ") + shellQuote(CCVFH_SOURCE_DIR) + " -f Makefile.datasets " +
+         (crops ? "wrgbd-table1-crops WRGBD_CROPS_MIRROR=" : "wrgbd-table1 WRGBD_MIRROR=") + shellQuote((dir / "mirror").string()) +
+         " DATA=" + shellQuote((dir / "data").string()) + " MANIFESTS=" + shellQuote((dir / "manifests").string()) +
+         " BIN=" + shellQuote(CCVFH_TOOL_DIR) + " 2>" + shellQuote((dir / "make.err").string());
 }
 
-void writeManifest(const ScratchDir& dir, const std::string& apple_sha, const std::string& lime_bytes) {
+void writeManifest(const ScratchDir& dir, const std::string& apple_sha, const std::string& lime_bytes,
+                   const std::string& file = "wrgbd-table1.json") {
   fs::create_directories(dir / "manifests");
-  test::writeText(dir / "manifests" / "wrgbd-table1.json", R"({
+  test::writeText(dir / "manifests" / file, R"({
   "manifest_version": 1, "name": "wrgbd-test", "kind": "washington-objects", "source": "real",
   "description": "two-instance mirror test", "archive_base_url": "https://example.invalid/none",
   "videos": [1, 2, 4],
@@ -88,6 +96,32 @@ TEST(MakefileDatasets, FetchesVerifiesAndUnpacksFromALocalMirror) {
   EXPECT_NE(r.out.find("lime_1_1_2.pcd"), std::string::npos);
 }
 
+TEST(MakefileDatasets, FetchesTheCroppedReleaseLikeThePointClouds) {
+  ScratchDir dir;
+  makeTar(dir / "mirror", "apple_1", 3, true);
+  makeTar(dir / "mirror", "lime_1", 2, true);
+  writeManifest(dir, sha256(dir / "mirror" / "apple_1.tar"), std::to_string(fs::file_size(dir / "mirror" / "lime_1.tar")),
+                "wrgbd-table1-crops.json");
+  ASSERT_EQ(sh(makeCommand(dir, true)), 0) << test::readText(dir / "make.err");
+  const fs::path inst = dir / "data" / "wrgbd-crops" / "rgbd-dataset" / "apple" / "apple_1";
+  for (const char* suffix : {"_crop.png", "_depthcrop.png", "_maskcrop.png", "_loc.txt"})
+    EXPECT_TRUE(fs::exists(inst / (std::string("apple_1_1_3") + suffix))) << suffix;
+  EXPECT_FALSE(fs::exists(inst / "apple_1_1_1.pcd"));
+  EXPECT_TRUE(fs::exists(inst / ".complete"));
+  EXPECT_NE(test::readText(dir / "make.err").find("apple_1: 3 frames (12 files)"), std::string::npos) << test::readText(dir / "make.err");
+  fs::remove_all(dir / "mirror");
+  EXPECT_EQ(sh(makeCommand(dir, true)), 0) << test::readText(dir / "make.err");
+
+  // A wrong checksum: nothing marked complete.
+  ScratchDir bad;
+  makeTar(bad / "mirror", "apple_1", 1, true);
+  makeTar(bad / "mirror", "lime_1", 1, true);
+  writeManifest(bad, std::string(64, 'a'), "1", "wrgbd-table1-crops.json");
+  EXPECT_NE(sh(makeCommand(bad, true)), 0);
+  EXPECT_NE(test::readText(bad / "make.err").find("sha256"), std::string::npos);
+  EXPECT_FALSE(fs::exists(bad / "data" / "wrgbd-crops" / "rgbd-dataset" / "apple" / "apple_1" / ".complete"));
+}
+
 TEST(MakefileDatasets, RefusesAnArchiveWithTheWrongChecksum) {
   ScratchDir dir;
   makeTar(dir / "mirror", "apple_1", 1);
@@ -103,7 +137,7 @@ TEST(CcvfhDataset, ShippedManifestsAreValid) {
   const std::string dir = std::string(CCVFH_SOURCE_DIR) + "/data-manifests/";
   const auto r = test::runTool("ccvfh-dataset", "check " + dir + "wrgbd-table1.json " + dir + "synth-table1.json " + dir +
                                                     "paper-table2.json " + dir + "synth-table2.json " + dir +
-                                                    "wrgbd-scenes-v1.json");
+                                                    "wrgbd-scenes-v1.json " + dir + "wrgbd-table1-crops.json");
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
