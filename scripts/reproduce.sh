@@ -5,8 +5,9 @@
 #   scripts/reproduce.sh                      synthetic data (the embedded default)
 #   SCALE=small scripts/reproduce.sh          a tenth of the data, for a quick look
 #   SLURM=1 scripts/reproduce.sh              the tables as Slurm jobs (docs/scale-out.md), same results
-#   WRGBD=DIR scripts/reproduce.sh            Table I on the real Washington data in DIR
-#                                             (make -f Makefile.datasets wrgbd-table1 makes DIR=data/wrgbd)
+#   WRGBD=DIR scripts/reproduce.sh            Table I on the real Washington data in DIR, point clouds or images
+#                                             (make -f Makefile.datasets wrgbd-table1 makes DIR=data/wrgbd,
+#                                             wrgbd-table1-crops the cropped release in DIR=data/wrgbd-crops)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 echo "reproduce: building the tools" >&2

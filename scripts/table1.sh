@@ -2,7 +2,8 @@
 # Table I of the paper: CVFH against Color-CVFH on six Washington RGB-D categories.
 #   scripts/table1.sh DATASET_DIR OUT_DIR [MANIFEST]
 # DATASET_DIR holds rgbd-dataset/<category>/<instance>/*.pcd: the real release
-# (make -f Makefile.datasets wrgbd-table1) or ccvfh-synth's stand-in. MANIFEST (default
+# (make -f Makefile.datasets wrgbd-table1) or ccvfh-synth's stand-in; or the same frames as the
+# cropped or full image release (*_crop.png ..., make -f Makefile.datasets wrgbd-table1-crops). MANIFEST (default
 # data-manifests/wrgbd-table1.json) says which clouds are used and how they are split.
 # PART runs one part of it, as a cluster job does (scripts/slurm/table1.sh, docs/scale-out.md):
 #   select | describe | merge | cells | fit | compare; describe and cells are sharded: SHARDS=N
