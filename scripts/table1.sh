@@ -19,6 +19,12 @@ source "$root/scripts/lib/pipeline.sh"
 dataset=$1 out=$2 manifest=${3:-$root/data-manifests/wrgbd-table1.json}
 jobs=${JOBS:-$(nproc)}  # TRAIN_ARGS: extra ccvfh-train options, e.g. "--folds 2" for tiny sets
 descriptors=(cvfh color-cvfh)
+# Images become points through a camera: CAMERA=FILE, else DATASET_DIR/camera.json when there is
+# one (ccvfh-synth objects --form crop writes its renderer's), else the Washington Kinect default.
+camera=${CAMERA:-}
+[[ -z $camera && -f $dataset/camera.json ]] && camera=$dataset/camera.json
+camera_args=()
+[[ -n $camera ]] && camera_args=(--camera "$camera")
 require_tools ccvfh-dataset ccvfh-describe ccvfh-train ccvfh-eval
 mkdir -p "$out"
 
@@ -33,7 +39,7 @@ seed() { ccvfh-dataset get "$manifest" split.seed; }
 # describe D: the features of descriptor D (in a sharded part, slice $SHARD of them).
 describe() {
   mkdir -p "$out/$1"
-  describe_step "describe $1" "$out/$1/features.csv" "$1" "$out/selected/rgbd-dataset"
+  describe_step "describe $1" "$out/$1/features.csv" "$1" "$out/selected/rgbd-dataset" "${camera_args[@]}"
 }
 split() {
   local d=$1
@@ -48,7 +54,7 @@ describe_both() {
   mkdir -p "$out/cvfh" "$out/color-cvfh"
   # The step's record sits beside the CVFH table; without the Color-CVFH table it must run again.
   [[ -f $out/color-cvfh/features.csv ]] || rm -f "$out/cvfh/features.csv.step"
-  step "describe color-cvfh and cvfh" "$out/cvfh/features.csv" ccvfh-describe "$out/selected/rgbd-dataset" \
+  step "describe color-cvfh and cvfh" "$out/cvfh/features.csv" ccvfh-describe "$out/selected/rgbd-dataset" "${camera_args[@]}" \
     --descriptor color-cvfh --also-output "cvfh=$out/cvfh/features.csv" --jobs "$jobs" --output "$out/color-cvfh/features.csv"
 }
 # merge D: the $SHARDS parts of D joined (the merge names any missing shard), then split.

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "io/atomic_file.hpp"
+#include "io/camera_intrinsics.hpp"
 #include "io/json_file.hpp"
 #include "io/parallel_for.hpp"
 #include "io/math_constants.hpp"
@@ -234,6 +235,19 @@ ObjectSetSummary generateObjectSet(const ObjectSetOptions& o, const io::Progress
       {"points", sum.points},
       {"instances", instances}};
   io::writeJsonFile(o.output / "objects.json", manifest);
+  if (crops) {
+    // The renderer's camera, which turns these crops back into the points of the point-cloud
+    // form (its 570.3422 px, not the 570.3 of the dataset's depthToCloud that --camera defaults to).
+    const Intrinsics k;
+    io::CameraIntrinsics camera;
+    camera.fx = camera.fy = k.f;
+    camera.cx = k.cx;
+    camera.cy = k.cy;
+    camera.depth_scale = 1000;
+    camera.width = static_cast<std::uint32_t>(k.width);
+    camera.height = static_cast<std::uint32_t>(k.height);
+    io::writeJsonFile(o.output / "camera.json", camera.toJson());
+  }
   return sum;
 }
 

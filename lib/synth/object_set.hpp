@@ -1,7 +1,8 @@
 #pragma once
 // Turntable captures of single objects in the Washington RGB-D layout:
 // DIR/rgbd-dataset/<category>/<instance>/<instance>_<video>_<frame>.pcd, plus DIR/objects.json;
-// with form "crop", the cropped image release's four files per frame instead of the .pcd.
+// with form "crop", the cropped image release's four files per frame instead of the .pcd, and
+// DIR/camera.json, the renderer's camera for --camera.
 #include <cstddef>
 #include <filesystem>
 #include <cstdint>

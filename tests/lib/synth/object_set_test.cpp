@@ -34,8 +34,9 @@ ObjectSetOptions small(const fs::path& out) {
   return o;
 }
 
-// The cropped form holds the same captures: per frame the same pixels, colours and (to the
-// millimetre depth and the two releases' focal lengths, 570.3422 and 570.3) the same points.
+// The cropped form holds the same captures: per frame the same pixels, colours, depths and,
+// through the camera.json it writes (the renderer's 570.3422 px), the same points to a float's
+// last bit or two (the two forms round x and y once each, from a float depth or a millimetre count).
 TEST(ObjectSet, TheCropFormHoldsTheSameCapturesAsThePointClouds) {
   test::ScratchDir dir;
   ObjectSetOptions pcd = small(dir / "pcd"), crop = small(dir / "crop");
@@ -43,11 +44,16 @@ TEST(ObjectSet, TheCropFormHoldsTheSameCapturesAsThePointClouds) {
   generateObjectSet(pcd);
   generateObjectSet(crop);
   EXPECT_EQ(io::readJsonFile(dir / "crop" / "objects.json")["options"]["form"], "crop");
+  EXPECT_FALSE(fs::exists(dir / "pcd" / "camera.json"));
+  io::LoadOptions load;
+  load.camera = io::readCameraIntrinsics(dir / "crop" / "camera.json");
+  EXPECT_EQ(load.camera.fx, 570.3422);
+  EXPECT_EQ(load.camera.width, 640u);
   std::size_t frames = 0;
   for (const auto& e : fs::recursive_directory_iterator(dir / "pcd" / "rgbd-dataset")) {
     if (e.path().extension() != ".pcd") continue;
     const fs::path twin = dir / "crop" / fs::relative(e.path().parent_path(), dir / "pcd") / (e.path().stem().string() + "_crop.png");
-    const io::LoadedCloud a = io::loadCloud(e.path()), b = io::loadCloud(twin);
+    const io::LoadedCloud a = io::loadCloud(e.path()), b = io::loadCloud(twin, load);
     ASSERT_EQ(b.format, "washington-crop");
     ASSERT_EQ(a.cloud->size(), b.cloud->size()) << twin;
     EXPECT_EQ(a.pixel_x, b.pixel_x) << twin;
@@ -55,8 +61,8 @@ TEST(ObjectSet, TheCropFormHoldsTheSameCapturesAsThePointClouds) {
     for (std::size_t i = 0; i < a.cloud->size(); ++i) {
       const auto &p = (*a.cloud)[i], &q = (*b.cloud)[i];
       ASSERT_EQ(p.z, q.z) << twin << " point " << i;
-      ASSERT_NEAR(p.x, q.x, 1e-4f * std::abs(p.x) + 1e-6f) << twin << " point " << i;
-      ASSERT_NEAR(p.y, q.y, 1e-4f * std::abs(p.y) + 1e-6f) << twin << " point " << i;
+      ASSERT_NEAR(p.x, q.x, 2.5e-7f * std::abs(p.x)) << twin << " point " << i;
+      ASSERT_NEAR(p.y, q.y, 2.5e-7f * std::abs(p.y)) << twin << " point " << i;
       ASSERT_TRUE(p.r == q.r && p.g == q.g && p.b == q.b) << twin << " point " << i;
     }
     ++frames;

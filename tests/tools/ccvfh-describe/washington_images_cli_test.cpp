@@ -41,10 +41,12 @@ TEST(WashingtonImagesCli, TheCropFormOfASyntheticSetDescribesLikeItsPointCloudFo
   EXPECT_EQ(countFiles(dir / "crop", ".pcd"), 0u);
   for (const char* suffix : {"_crop.png", "_depthcrop.png", "_maskcrop.png", "_loc.txt"})
     EXPECT_EQ(countFiles(dir / "crop", suffix), 12u) << suffix;
-  for (const char* form : {"pcd", "crop"}) {
-    const auto r = runTool("ccvfh-describe", q(dir / form / "rgbd-dataset") + " --output " + q(dir / (std::string(form) + ".csv")) + " -q");
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-  }
+  auto r = runTool("ccvfh-describe", q(dir / "pcd" / "rgbd-dataset") + " --output " + q(dir / "pcd.csv") + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The crops with the renderer's camera, which ccvfh-synth writes beside them.
+  r = runTool("ccvfh-describe", q(dir / "crop" / "rgbd-dataset") + " --camera " + q(dir / "crop" / "camera.json") +
+                                    " --output " + q(dir / "crop.csv") + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   const io::FeatureTable a = io::readFeatureTable(dir / "pcd.csv"), b = io::readFeatureTable(dir / "crop.csv");
   ASSERT_EQ(a.rows(), 12u);
   ASSERT_EQ(b.rows(), 12u);
@@ -53,12 +55,11 @@ TEST(WashingtonImagesCli, TheCropFormOfASyntheticSetDescribesLikeItsPointCloudFo
     // Row i is the same frame: apple_1_1_1.pcd beside apple_1_1_1_crop.png.
     const std::string frame = fs::path(a.ids[i]).stem().string();
     EXPECT_EQ(fs::path(b.ids[i]).filename().string(), frame + "_crop.png");
-    // The two releases differ only by float rounding and the focal length (570.3422 in the
-    // point-cloud files, the depthToCloud 570.3 here): a few points move to a neighbouring
-    // bin, out of 800 units of mass in the 8 parts.
+    // The two forms differ by a float's last bit in x and y: now and then a point moves to a
+    // neighbouring bin, out of 800 units of mass in the 8 parts.
     double l1 = 0;
     for (std::size_t k = 0; k < a.dimension; ++k) l1 += std::abs(a.values[i * a.dimension + k] - b.values[i * b.dimension + k]);
-    EXPECT_LT(l1, 40.0) << frame;
+    EXPECT_LT(l1, 10.0) << frame;
   }
 }
 

@@ -57,6 +57,30 @@ TEST(PipelineScripts, Table1RunsOnAUsersWashingtonFolder) {
   EXPECT_EQ(test::readText(dir / "log").find("run  describe"), std::string::npos) << test::readText(dir / "log");
 }
 
+// The cropped image release through table1.sh, whole and as shards: the same features either way,
+// described through the camera.json the crops came with.
+TEST(PipelineScripts, Table1RunsOnTheCroppedReleaseWholeAndInShards) {
+  ScratchDir dir;
+  ASSERT_EQ(test::runTool("ccvfh-synth", "-q objects --frames-per-video 2 --instances 1 --seed 3 --categories apple,lime,cereal_box "
+                                         "--form crop --output " + shellQuote((dir / "data").string())).exit_code, 0);
+  writeManifest(dir / "m.json", R"({"name": "apple"}, {"name": "lime"}, {"name": "cereal_box"})", 6, 4);
+  // Each run in a folder of its own with the output folder "out": ids and paths then read the same.
+  const auto run = [&](const std::string& where, const std::string& env) {
+    fs::create_directories(dir / where);
+    return runScript(dir, "table1.sh", {dir / "data", "out", dir / "m.json"}, "cd " + shellQuote((dir / where).string()) + " && " + env);
+  };
+  ASSERT_EQ(run("whole", ""), 0) << test::readText(dir / "log");
+  const fs::path whole = dir / "whole" / "out";
+  EXPECT_NE(test::readText(whole / "comparison" / "comparison.md").find("Lime vs. all"), std::string::npos);
+  EXPECT_NE(test::readText(whole / "cvfh" / "features.csv").find("apple_1_1_1_crop.png"), std::string::npos);
+  EXPECT_NE(test::readText(whole / "cvfh" / "features.csv.step").find("camera.json"), std::string::npos);
+  ASSERT_EQ(run("parts", "PART=select SHARDS=2"), 0) << test::readText(dir / "log");
+  for (int t = 0; t < 4; ++t) ASSERT_EQ(run("parts", "PART=describe SHARDS=2 TASK=" + std::to_string(t)), 0) << test::readText(dir / "log");
+  for (int t = 0; t < 2; ++t) ASSERT_EQ(run("parts", "PART=merge SHARDS=2 TASK=" + std::to_string(t)), 0) << test::readText(dir / "log");
+  for (const char* d : {"cvfh", "color-cvfh"})
+    EXPECT_EQ(test::readText(whole / d / "features.csv"), test::readText(dir / "parts" / "out" / d / "features.csv")) << d;
+}
+
 TEST(PipelineScripts, Table1RunsOnTheRealWashingtonSample) {
   CCVFH_REQUIRE_REAL_DATA(banana, "wrgbd-sample/banana_1_1_1.pcd");
   ScratchDir dir;
