@@ -18,9 +18,8 @@ struct CameraIntrinsics {
   // When non-zero, the images must have this size (a guard against the wrong camera file).
   std::uint32_t width = 0, height = 0;
 
-  // Pixel (u, v) (0-based) with raw depth `raw` > 0 as a point of the optical frame. Every reader
-  // of depth images goes through here, so that one pixel is one point, bit for bit, whichever
-  // file it came from (a crop and its full frame, say).
+  // Pixel (u, v) (0-based) with raw depth `raw` > 0 as a point of the optical frame (RGB-D
+  // pairs; the Washington images follow their point-cloud release instead, washington_images.cpp).
   void backProject(double u, double v, std::uint16_t raw, float& x, float& y, float& z) const {
     const double d = raw / depth_scale;
     x = static_cast<float>((u - cx) * d / fx);

@@ -143,7 +143,12 @@ LoadedCloud loadWashingtonImages(const fs::path& colour, WashingtonImageForm for
       if (mask.bytes[i] == 0 || raw == 0 || raw < near || raw > far) continue;
       const std::uint32_t fu = u + corner.x, fv = v + corner.y;
       pcl::PointXYZRGB& q = c.points.emplace_back();
-      camera.backProject(fu, fv, raw, q.x, q.y, q.z);
+      // As the point-cloud release makes its points, x = (imX - 320) y / f from the depth y as a
+      // float: read with the camera that made them, both forms of a frame are then the same
+      // points to the bit (not only a crop and its full frame).
+      q.z = static_cast<float>(raw / camera.depth_scale);
+      q.x = static_cast<float>((fu - camera.cx) * static_cast<double>(q.z) / camera.fx);
+      q.y = static_cast<float>((fv - camera.cy) * static_cast<double>(q.z) / camera.fy);
       q.r = rgb.bytes[3 * i];
       q.g = rgb.bytes[3 * i + 1];
       q.b = rgb.bytes[3 * i + 2];

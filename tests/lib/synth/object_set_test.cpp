@@ -34,9 +34,8 @@ ObjectSetOptions small(const fs::path& out) {
   return o;
 }
 
-// The cropped form holds the same captures: per frame the same pixels, colours, depths and,
-// through the camera.json it writes (the renderer's 570.3422 px), the same points to a float's
-// last bit or two (the two forms round x and y once each, from a float depth or a millimetre count).
+// The cropped form holds the same captures: per frame the same pixels, colours and, through the
+// camera.json it writes (the renderer's 570.3422 px), the same points, bit for bit.
 TEST(ObjectSet, TheCropFormHoldsTheSameCapturesAsThePointClouds) {
   test::ScratchDir dir;
   ObjectSetOptions pcd = small(dir / "pcd"), crop = small(dir / "crop");
@@ -61,8 +60,8 @@ TEST(ObjectSet, TheCropFormHoldsTheSameCapturesAsThePointClouds) {
     for (std::size_t i = 0; i < a.cloud->size(); ++i) {
       const auto &p = (*a.cloud)[i], &q = (*b.cloud)[i];
       ASSERT_EQ(p.z, q.z) << twin << " point " << i;
-      ASSERT_NEAR(p.x, q.x, 2.5e-7f * std::abs(p.x)) << twin << " point " << i;
-      ASSERT_NEAR(p.y, q.y, 2.5e-7f * std::abs(p.y)) << twin << " point " << i;
+      ASSERT_EQ(p.x, q.x) << twin << " point " << i;
+      ASSERT_EQ(p.y, q.y) << twin << " point " << i;
       ASSERT_TRUE(p.r == q.r && p.g == q.g && p.b == q.b) << twin << " point " << i;
     }
     ++frames;

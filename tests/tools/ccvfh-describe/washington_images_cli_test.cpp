@@ -34,7 +34,7 @@ std::size_t countFiles(const fs::path& dir, const std::string& suffix) {
   return n;
 }
 
-TEST(WashingtonImagesCli, TheCropFormOfASyntheticSetDescribesLikeItsPointCloudForm) {
+TEST(WashingtonImagesCli, TheCropFormOfASyntheticSetGivesThePointCloudFormsDescriptors) {
   test::ScratchDir dir;
   synthesise(dir / "pcd", "pcd");
   synthesise(dir / "crop", "crop");
@@ -55,12 +55,9 @@ TEST(WashingtonImagesCli, TheCropFormOfASyntheticSetDescribesLikeItsPointCloudFo
     // Row i is the same frame: apple_1_1_1.pcd beside apple_1_1_1_crop.png.
     const std::string frame = fs::path(a.ids[i]).stem().string();
     EXPECT_EQ(fs::path(b.ids[i]).filename().string(), frame + "_crop.png");
-    // The two forms differ by a float's last bit in x and y: now and then a point moves to a
-    // neighbouring bin, out of 800 units of mass in the 8 parts.
-    double l1 = 0;
-    for (std::size_t k = 0; k < a.dimension; ++k) l1 += std::abs(a.values[i * a.dimension + k] - b.values[i * b.dimension + k]);
-    EXPECT_LT(l1, 10.0) << frame;
   }
+  // The same points give the same descriptors, byte for byte.
+  EXPECT_EQ(a.values, b.values);
 }
 
 TEST(WashingtonImagesCli, ASelectionOfCropsLinksEveryFileOfEachFrameAndDescribes) {
