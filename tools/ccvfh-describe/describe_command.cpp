@@ -16,7 +16,7 @@ namespace ccvfh::tools {
 namespace d = describe;
 
 void addDescribeOptions(CLI::App& app, DescribeFlags& f) {
-  app.add_option("inputs", f.inputs, "PCD files, RGB-D colour images, folders of PCDs, segments folders or Washington-layout datasets");
+  app.add_option("inputs", f.inputs, "PCD files, RGB-D colour images, Washington crops (_crop.png) or masked frames, folders of them, segments folders or Washington-layout datasets");
   app.add_option("--output", f.output, "features CSV (a .json sidecar is written next to it); - for stdout, no sidecar");
   app.add_option("--label", f.label, "label for inputs that have none of their own");
   app.add_option("--jobs", f.batch.jobs, "worker threads (output is identical for any value)")->capture_default_str();
