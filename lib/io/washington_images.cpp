@@ -52,10 +52,11 @@ bool parsePixelNumber(std::string_view s, std::uint32_t& value) {
 // The dataset's masks leak at the silhouette: a few pixels of the background seen past the
 // object's edge (on the shared real apple, 1.3 % of its mask lies 40 cm behind it, enough to make
 // it 44 cm long). The object is the run of the mask's sorted depths around their median with no
-// gap wider than kObjectDepthGap; the pixels beyond a wider gap are left out. Raw depth units.
-// Metres. Narrower than the 30 cm and more from the real objects to the wall behind them; wider
-// than any step between the sorted depths of one object (a box seen edge-on at 1 m has sparse
-// depths: Kinect steps there are 3 mm, and a few pixels at its far end may lie 5 cm apart).
+// gap wider than kObjectDepthGap; the pixels beyond a wider gap are left out. Returns the run's
+// nearest and farthest depth, in raw depth units.
+// The gap, metres: narrower than the 30 cm and more from the real objects to the wall behind
+// them; wider than any step between the sorted depths of one object (a synthetic food box seen at
+// 1 m has a 52 mm step between its farthest pixels).
 constexpr double kObjectDepthGap = 0.15;
 std::pair<std::uint16_t, std::uint16_t> objectDepthRange(std::vector<std::uint16_t> depths, double depth_scale) {
   std::sort(depths.begin(), depths.end());
