@@ -60,6 +60,33 @@ TEST(WashingtonImagesCli, TheCropFormOfASyntheticSetGivesThePointCloudFormsDescr
   EXPECT_EQ(a.values, b.values);
 }
 
+// The shared real frames as the two releases' layouts (<category>/<instance>/ under cropped/ and
+// full/): every crop's row equals its full frame's row, label and values.
+TEST(WashingtonImagesCli, TheRealCroppedAndFullLayoutsGiveTheSameRows) {
+  CCVFH_REQUIRE_REAL_DATA(root, "wrgbd-object-images");
+  test::ScratchDir dir;
+  for (const char* form : {"cropped", "full"}) {
+    const auto r = runTool("ccvfh-describe", q(root / form) + " --output " + q(dir / (std::string(form) + ".csv")) + " -q");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const io::FeatureTable crops = io::readFeatureTable(dir / "cropped.csv"), full = io::readFeatureTable(dir / "full.csv");
+  ASSERT_EQ(crops.rows(), 10u);
+  ASSERT_EQ(full.rows(), 11u);  // the full release holds a third ball frame
+  std::size_t matched = 0;
+  for (std::size_t i = 0; i < crops.rows(); ++i) {
+    const std::string name = fs::path(crops.ids[i]).filename().string();
+    const std::string frame = name.substr(0, name.size() - std::string("_crop.png").size());
+    for (std::size_t j = 0; j < full.rows(); ++j) {
+      if (fs::path(full.ids[j]).filename().string() != frame + ".png") continue;
+      EXPECT_EQ(crops.labels[i], full.labels[j]) << frame;
+      EXPECT_TRUE(std::equal(crops.row(i), crops.row(i) + crops.dimension, full.row(j))) << frame;
+      ++matched;
+    }
+  }
+  EXPECT_EQ(matched, 10u);
+  EXPECT_EQ(crops.labels.front(), "apple");
+}
+
 TEST(WashingtonImagesCli, ASelectionOfCropsLinksEveryFileOfEachFrameAndDescribes) {
   test::ScratchDir dir;
   synthesise(dir / "crop", "crop");
