@@ -96,13 +96,20 @@ std::string decodeInto(std::string_view bytes, PngTarget target, RasterImage& ou
       return "has colour channels, not a single-channel mask";
     }
     if (depth < 8) png_set_expand_gray_1_2_4_to_8(png);
-    if (depth == 16) png_set_strip_16(png);
     png_set_strip_alpha(png);
     png_read_update_info(png, info);
     out.channels = 1;
-    out.bytes.assign(std::size_t{width} * height, 0);
+    // 16-bit samples are read whole and made bytes by decodePng: libpng's reduction to 8 bits
+    // keeps the high byte, and would read a 16-bit mask of 0 and 1 as empty.
     rows.resize(height);
-    for (png_uint_32 y = 0; y < height; ++y) rows[y] = out.bytes.data() + std::size_t{y} * width;
+    if (depth == 16) {
+      out.words.assign(std::size_t{width} * height, 0);
+      for (png_uint_32 y = 0; y < height; ++y)
+        rows[y] = reinterpret_cast<png_bytep>(out.words.data() + std::size_t{y} * width);
+    } else {
+      out.bytes.assign(std::size_t{width} * height, 0);
+      for (png_uint_32 y = 0; y < height; ++y) rows[y] = out.bytes.data() + std::size_t{y} * width;
+    }
   } else {
     if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
     if (type == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
@@ -169,6 +176,12 @@ RasterImage decodePng(std::string_view bytes, const std::string& name, PngTarget
     const bool ours = error.rfind("is ", 0) == 0 || error.rfind("has ", 0) == 0;
     throw InputError(name, ours ? error : "is a damaged PNG (" + error + ")",
                      target == PngTarget::kDepth16 ? "give the 16-bit depth PNG of the frame" : "");
+  }
+  if (target == PngTarget::kMask8 && !image.words.empty()) {
+    image.bytes.resize(image.words.size());
+    std::transform(image.words.begin(), image.words.end(), image.bytes.begin(),
+                   [](std::uint16_t w) { return static_cast<std::uint8_t>(w != 0 ? 255 : 0); });
+    image.words.clear();
   }
   return image;
 }

@@ -14,8 +14,9 @@ namespace ccvfh::io {
 enum class PngTarget {
   kRgb8,    // colour: palette, grey and alpha are expanded or dropped; 16-bit is reduced to 8
   kDepth16, // depth: must be a single-channel 16-bit PNG; kept exactly
-  kMask8    // a mask: one grey channel of any bit depth, into 0..255 bytes (a 1-bit mask's 1 reads
-            // 255: libpng scales the sample up); colour channels are refused, an alpha is dropped
+  kMask8    // a mask: one grey channel of any bit depth, into bytes that are 0 where the file's
+            // sample is 0 and non-zero elsewhere (a 1-bit mask's 1 reads 255, libpng scales it up;
+            // a 16-bit sample reads 0 or 255); colour channels are refused, an alpha is dropped
 };
 
 // Decodes the PNG held in `bytes`; `name` is used in error messages. Throws InputError (one line)

@@ -135,15 +135,23 @@ TEST(WashingtonImages, ACropAndItsFullFrameWithTheMaskAreTheSameCloudPointForPoi
   EXPECT_EQ(p.b, f.rgb.bytes[3 * first + 2]);
 }
 
-TEST(WashingtonImages, EightBitMasksAreReadLikeOneBitOnes) {
+TEST(WashingtonImages, EightAndSixteenBitMasksAreReadLikeOneBitOnes) {
   ScratchDir dir;
   Frame f = syntheticFrame();
   writeCrop(dir.path(), "a_1_1_1", f, 9, 6, 24, 18);
+  EXPECT_EQ(decodePng(test::readText(dir / "a_1_1_1_maskcrop.png"), "m", PngTarget::kMask8).bit_depth, 1);
+  const LoadedCloud one_bit = loadCloud(dir / "a_1_1_1_crop.png", smallFrame());
+  const std::vector<std::uint8_t> mask = f.mask.bytes;
   for (auto& b : f.mask.bytes) b = b ? 255 : 0;
   f.mask.bit_depth = 8;
   writeCrop(dir.path(), "b_1_1_1", f, 9, 6, 24, 18);
-  EXPECT_EQ(decodePng(test::readText(dir / "a_1_1_1_maskcrop.png"), "m", PngTarget::kMask8).bit_depth, 1);
-  expectIdentical(loadCloud(dir / "a_1_1_1_crop.png", smallFrame()), loadCloud(dir / "b_1_1_1_crop.png", smallFrame()));
+  expectIdentical(one_bit, loadCloud(dir / "b_1_1_1_crop.png", smallFrame()));
+  // 16-bit, 0 and 1: reduced to its high byte by libpng, it would read as an empty mask.
+  f.mask.bit_depth = 16;
+  f.mask.bytes.clear();
+  f.mask.words.assign(mask.begin(), mask.end());
+  writeCrop(dir.path(), "c_1_1_1", f, 9, 6, 24, 18);
+  expectIdentical(one_bit, loadCloud(dir / "c_1_1_1_crop.png", smallFrame()));
 }
 
 TEST(WashingtonImages, TheLocationCountsFromOne) {
