@@ -61,7 +61,7 @@ chain_frame=$table/table_1_32.png
 ours_chain() {
   local o=$work/chain.$1
   "$bin/ccvfh-segment" -q "$chain_frame" --output "$o/seg" &&
-    "$bin/ccvfh-describe" -q "$o/seg" --descriptor color-cvfh --max-extent 0.5 --output "$o/f.csv" &&
+    "$bin/ccvfh-describe" -q "$o/seg" --descriptor color-cvfh --max-extent 0.5 --jobs 2 --output "$o/f.csv" &&
     "$bin/ccvfh-eval" -q classify --model "$work/models/color-cvfh/model.yml" "$o/f.csv" --output "$o/eval" &&
     "$bin/ccvfh-grasp" -q --segments "$o/seg/segments.json" --predictions "$o/eval/predictions.csv" \
       --robot "$work/robot.json" --output "$o/plan.json"
