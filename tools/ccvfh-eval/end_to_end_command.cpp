@@ -81,10 +81,11 @@ EvalCommand addEndToEndCommand(CLI::App& parent) {
                                   {"unknown", mt.unknown}});
     }
     const std::filesystem::path out(a->output);
-    std::filesystem::create_directories(out);
-    io::writeFileAtomic(out / "predictions.csv", evaluate::endToEndPredictionsCsv(truth, predictions));
-    io::writeJsonFile(out / "metrics.json", metrics);
-    io::writeFileAtomic(out / "table.md", evaluate::endToEndTable(m));
+    io::ensureDirectory(out);
+    // All three or none: a metrics.json never sits beside the predictions of another run.
+    const std::string csv = evaluate::endToEndPredictionsCsv(truth, predictions), json = io::jsonText(metrics),
+                      table = evaluate::endToEndTable(m);
+    io::writeFilesAtomic({{out / "predictions.csv", csv}, {out / "metrics.json", json}, {out / "table.md", table}});
     spdlog::info("{} segments ({} unknown): precision {:.3f}, recall {:.3f}, F1 {:.3f} over {} labelled objects; "
                  "wrote {} in {:.2f} s",
                  m.segments, m.unknown, m.overall.precision, m.overall.recall, m.overall.f1, m.overall.labelled,
