@@ -94,7 +94,7 @@ NoveltyModel learnNovelty(const std::vector<float>& scaled, const FeatureScaling
   return m;
 }
 
-double noveltyPValue(const NoveltyModel& m, int c, const float* row) {
+double noveltyScore(const NoveltyModel& m, int c, const float* row) {
   const ClassNovelty& n = m.classes.at(static_cast<std::size_t>(c));
   const double a = std::max(nonconformity(n, m.dimension, m.neighbours, row, n.rows), kLeastDistance);
   return 0.5 * std::erfc((std::log(a) - n.log_mean) / (n.log_sd * std::sqrt(2.0)));

@@ -1,10 +1,11 @@
 #pragma once
 // Open-set rejection (docs/learn.md, "Unknown"): how unlike the training objects of its
-// predicted class a row is, as a conformal p-value (Vovk, Gammerman and Shafer, "Algorithmic
-// Learning in a Random World", 2005, ch. 2; the nearest-neighbour nonconformity measure of
-// Papadopoulos, Vovk and Gammerman, 2008). A multi-class SVM answers with one of its classes
-// wherever a row lies, so the window blinds of a real room come out as a cap with a unanimous
-// vote; the distance to the class's own examples tells them apart.
+// predicted class a row is, as a tail probability of its distance to them, in the manner of the
+// nearest-neighbour nonconformity of conformal prediction (Vovk, Gammerman and Shafer,
+// "Algorithmic Learning in a Random World", 2005, ch. 2; Papadopoulos, Vovk and Gammerman, 2008).
+// A multi-class SVM answers with one of its classes wherever a row lies, so the window blinds of
+// a real room come out as a cap with a unanimous vote; the distance to the class's own examples
+// tells them apart.
 //
 // The nonconformity of a row for class c is the mean Euclidean distance, in the model's scaled
 // feature space (the space the RBF kernel measures, standardised on the known classes' rows
@@ -17,7 +18,7 @@
 // beyond the farthest training row: on real frames most background segments lie there, so a
 // class of 20 examples could reject nothing below 0.05, and the threshold would mean something
 // else for every class size. The fitted tail keeps falling with the distance, the same for every
-// class (docs/learn.md, "Unknown", measures both).
+// class (docs/learn.md, "Unknown").
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -59,6 +60,6 @@ NoveltyModel learnNovelty(const std::vector<float>& scaled, const FeatureScaling
 void fitTail(ClassNovelty& c);
 
 // The score of `row` (scaled by m.scaling) for class `c`, in [0, 1]: 1 - Phi((ln a - log_mean) / log_sd).
-double noveltyPValue(const NoveltyModel& m, int c, const float* row);
+double noveltyScore(const NoveltyModel& m, int c, const float* row);
 
 }  // namespace ccvfh::learn

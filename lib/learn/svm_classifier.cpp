@@ -134,7 +134,7 @@ std::vector<Prediction> SvmClassifier::predict(const io::FeatureTable& t, double
       out[r].score = 0;
       out[r].unknown = true;
     } else {
-      out[r].score = novelty.empty() ? 1.0 : noveltyPValue(novelty, out[r].predicted, for_novelty.data() + r * dimension);
+      out[r].score = novelty.empty() ? 1.0 : noveltyScore(novelty, out[r].predicted, for_novelty.data() + r * dimension);
       out[r].unknown = out[r].score < threshold;
     }
   }

@@ -40,7 +40,7 @@ struct CrossValidation {
 struct Prediction {
   int predicted = -1;     // class index: the SVM's answer, kept when the row is rejected
   double votes = 0;       // share of the one-against-one votes won by `predicted` (1 = unanimous)
-  // Novelty p-value for `predicted` (learn/novelty.hpp); 0 when `predicted` is the background
+  // Novelty score for `predicted` (learn/novelty.hpp); 0 when `predicted` is the background
   // class (io::kUnknownLabel), 1 for a model without novelty.
   double score = 0;
   bool unknown = false;   // the background class, or score below the rejection threshold
