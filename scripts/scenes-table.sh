@@ -116,14 +116,10 @@ finish() {
   labelled() {
     local set=$1 features=$2 truth; shift 2
     mapfile -t truth < <(truth_of "$@")
-    step "label $set" "$set" ccvfh-dataset -q relabel "$features" --truth "${truth[@]}" --output "$set"
+    step "label $set" "$set" ccvfh-dataset -q relabel "$features" --truth "${truth[@]}" \
+      ${unmatched:+--unmatched-label "$unmatched"} --output "$set"
   }
-  every_segment() {
-    local set=$1 features=$2 truth; shift 2
-    mapfile -t truth < <(truth_of "$@")
-    step "label $set" "$set" ccvfh-dataset -q relabel "$features" --truth "${truth[@]}" --unmatched-label unknown \
-      --output "$set"
-  }
+  every_segment() { unmatched=unknown labelled "$@"; }
   # The end-to-end rows (docs/scenes.md, "Every segment"): (a) a known room, a model that also
   # learnt the training frames' unmatched segments as the class unknown; (b) a room never seen,
   # the objects' own model, whose novelty score rejects. Each with the model's default threshold;
@@ -152,11 +148,10 @@ finish() {
     mapfile -t frames < <(seg_dirs "$@")
     for row in end-to-end end-to-end-open; do
       step "score $d ${row} ${dir#"$out/"}" "$dir/$row/metrics.json" ccvfh-eval -q end-to-end "${frames[@]}" \
-        --boxes "$mat" --predictions "${preds[@]/%//$row/classify/predictions.csv}" --thresholds "$thresholds" \
+        --boxes "$mat" --predictions "${preds[@]/%//$row/classify/predictions.csv}" --thresholds "$end_to_end_thresholds" \
         --output "$dir/$row"
     done
   }
-  thresholds=0,0.0001,0.0003,0.001,0.002,0.005,0.01,0.02,0.03,0.05,0.075,0.1,0.15,0.2,0.3
 
   for d in "${descriptors[@]}"; do
     describe "$d"

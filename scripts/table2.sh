@@ -112,7 +112,6 @@ classify() {
   step "evaluate $d" "$out/$d/eval" ccvfh-eval classify --model "$out/$d/model.yml" --reject-below 0 "$out/$d/test.csv" \
     --output "$out/$d/eval"
 }
-thresholds=0,0.0001,0.0003,0.001,0.002,0.005,0.01,0.02,0.03,0.05,0.075,0.1,0.15,0.2,0.3
 # end_to_end TRAINING FEATURES SCENES_DIR DEST SEGMENT_DIR...: every segment of FEATURES (labelled
 # by the truth CSVs beside the segment folders, unknown where they matched nothing) classified by
 # the training's model with its default threshold, and scored against SCENES_DIR's label PCDs.
@@ -124,7 +123,7 @@ end_to_end() {
   step "classify every segment ${dest#"$out/"}" "$dest/classify" ccvfh-eval -q classify --model "$out/$t/model.yml" \
     "$dest/every-segment.csv" --output "$dest/classify"
   step "score every segment ${dest#"$out/"}" "$dest/metrics.json" ccvfh-eval -q end-to-end "$@" --scenes "$truth_dir" \
-    --predictions "$dest/classify/predictions.csv" --thresholds "$thresholds" --output "$dest"
+    --predictions "$dest/classify/predictions.csv" --thresholds "$end_to_end_thresholds" --output "$dest"
 }
 # The open-set scenes: segmented and matched here (in a cluster's finish part too), then each
 # descriptor's features and each training's end-to-end run.

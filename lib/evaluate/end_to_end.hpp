@@ -5,14 +5,13 @@
 // false positive; a labelled object without such a segment is a false negative; a segment called
 // "unknown" is neither. Precision, recall and F1 per class and pooled over classes (micro).
 #include <cstddef>
+#include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
-
-#include <filesystem>
-#include <optional>
 
 #include "evaluate/box_truth.hpp"
 #include "evaluate/classification_metrics.hpp"

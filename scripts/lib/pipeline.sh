@@ -94,6 +94,10 @@ describe_step() {
   fi
 }
 
+# The thresholds on the novelty score that every end-to-end run also scores (metrics.json "curve"),
+# finest near the default 0.01 (docs/scenes.md, "Every segment").
+end_to_end_thresholds=0,0.0001,0.0003,0.001,0.002,0.005,0.01,0.02,0.03,0.05,0.075,0.1,0.15,0.2,0.3
+
 # train_options D: ccvfh-train's extra options for descriptor D: TRAIN_ARGS, and for color-cvfh-size
 # the weight of its three extent columns, SIZE_WEIGHT (default 10, what issue 14's validation
 # scenes chose; docs/scenes.md, "Size").
