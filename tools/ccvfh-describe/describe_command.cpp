@@ -3,7 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "describe/partial_views.hpp"
-#include "describe/plot.hpp"
+#include "describe/plot_module.hpp"
 #include "describe/shards.hpp"
 #include "io/feature_table.hpp"
 #include "io/input_error.hpp"
@@ -136,8 +136,8 @@ int runPlot(const PlotFlags& f) {
   std::vector<float> v;
   try { v = d::describeCloud(cloud, opt); }
   catch (const d::UnusableCloud& e) { throw io::InputError(f.input, e.what(), "plot another object"); }
-  d::writePlot(f.output, d::plotDescriptor(v, d::descriptorParts(opt.descriptor),
-                                           opt.descriptor + ": " + f.input.filename().string()));
+  d::descriptorPlotModule().write(f.output, v, d::descriptorParts(opt.descriptor),
+                                  opt.descriptor + ": " + f.input.filename().string());
   spdlog::info("wrote {} in {:.2f} s", f.output.string(), elapsedSeconds());
   return 0;
 }

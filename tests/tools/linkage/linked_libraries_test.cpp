@@ -51,16 +51,16 @@ TEST_P(LinkedLibraries, NoGdalAndNoMoreLibrariesThanTheBound) {
   // libmatio (and HDF5, libcurl, OpenSSL behind it) only in the .mat reader's module.
   EXPECT_EQ(ldd.find("libmatio"), std::string::npos) << b.tool << " links libmatio\n" << ldd;
   EXPECT_EQ(ldd.find("libhdf5"), std::string::npos) << b.tool << " links HDF5\n" << ldd;
-  // ccvfh-segment draws its overlays through a module (segment/overlay_module.hpp) and needs
-  // OpenCV for nothing else.
-  if (b.tool == std::string("ccvfh-segment")) {
+  // ccvfh-segment draws its overlays through a module (segment/overlay_module.hpp), ccvfh-describe
+  // its plots (describe/plot_module.hpp); neither needs OpenCV for anything else.
+  if (b.tool == std::string("ccvfh-segment") || b.tool == std::string("ccvfh-describe")) {
     EXPECT_EQ(ldd.find("libopencv_"), std::string::npos) << b.tool << " links OpenCV\n" << ldd;
   }
   EXPECT_LE(lines(ldd), b.max_libraries) << b.tool << "\n" << ldd;
 }
 
 INSTANTIATE_TEST_SUITE_P(Tools, LinkedLibraries,
-                         ::testing::Values(Bound{"ccvfh-segment", 16}, Bound{"ccvfh-describe", 32},
+                         ::testing::Values(Bound{"ccvfh-segment", 16}, Bound{"ccvfh-describe", 16},
                                            Bound{"ccvfh-train", 30}, Bound{"ccvfh-eval", 32},
                                            Bound{"ccvfh-grasp", 12}, Bound{"ccvfh-synth", 15},
                                            Bound{"ccvfh-dataset", 15}),

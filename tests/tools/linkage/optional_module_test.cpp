@@ -1,4 +1,4 @@
-// The stock-PCL methods, the .mat reader and the overlay drawing are modules loaded on first use
+// The stock-PCL methods, the .mat reader, the overlay drawing and the descriptor plot are modules loaded on first use
 // (lib/io/optional_module.hpp), so that the tools start without PCL and HDF5. The default methods must not need them, and a module that cannot be
 // loaded is one line and exit 2, with nothing written.
 #include <algorithm>
@@ -93,6 +93,23 @@ TEST_F(WithoutModules, AnOverlayIsOneLineAndExit2AndWritesNothing) {
                                                  path("segments/overlay.png"));
   ASSERT_EQ(with.exit_code, 0) << with.err;
   EXPECT_TRUE(std::filesystem::exists(dir_ / "segments/overlay.png"));
+}
+
+// `ccvfh-describe plot` draws through the plot module (describe/plot_module.hpp): without it, one
+// line and no PNG; with it, the PNG.
+TEST_F(WithoutModules, APlotIsOneLineAndExit2AndWritesNothing) {
+  ASSERT_EQ(runTool("ccvfh-segment", path("scene.pcd") + " -q --output " + path("segments")).exit_code, 0);
+  const std::string args = "plot " + path("segments/object_001.pcd") + " -q --output " + path("plot.png");
+  const auto without = runTool("ccvfh-describe", args);
+  EXPECT_EQ(without.exit_code, 2) << without.err;
+  EXPECT_NE(without.err.find("libccvfh_describe_plot.so"), std::string::npos) << without.err;
+  EXPECT_EQ(std::count(without.err.begin(), without.err.end(), '\n'), 1) << without.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "plot.png"));
+
+  ::setenv("CCVFH_MODULE_DIR", CCVFH_TOOL_DIR, 1);
+  const auto with = runTool("ccvfh-describe", args);
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  EXPECT_GT(std::filesystem::file_size(dir_ / "plot.png"), 1000u);
 }
 
 TEST(OptionalModules, AreFoundBesideTheTools) {
