@@ -10,6 +10,7 @@
 # tutorial program once over the 150 scenes (about two and a half minutes).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+source "$root/scripts/lib/table1-robot.sh"
 build=${1:-$root/build}
 runs=${2:-9}
 real=${CCVFH_REAL_DIR:-$root/../shared/data/real}
@@ -18,7 +19,7 @@ base=$build/bench/process
 frame=$real/mosd-learn/learn0.pcd
 banana=$real/wrgbd-sample/banana_1_1_1.pcd
 table=$real/wrgbd-scenes/table_1
-for f in "$bin/ccvfh-segment" "$bin/ccvfh-describe" "$bin/ccvfh-synth" "$bin/ccvfh-eval" "$bin/ccvfh-grasp" \
+for f in "$bin/ccvfh-segment" "$bin/ccvfh-describe" "$bin/ccvfh-synth" "$bin/ccvfh-eval" "$bin/ccvfh-grasp" "$bin/ccvfh-dataset" \
          "$base/pcl_tutorial_segment" "$base/pcl_cvfh_describe" "$base/pcl_user_chain"; do
   [[ -x $f ]] || { echo "process: $f is not built (cmake --build $build)" >&2; exit 2; }
 done
@@ -96,7 +97,12 @@ mkdir -p "$work/frames"
 for n in $(seq 33 62); do cp "$table/table_1_$n.png" "$table/table_1_${n}_depth.png" "$work/frames/"; done
 BIN=$bin TRAIN_FRAMES=33-62 TEST_FRAMES=32-32 CV_BLOCK=0 JOBS=2 "$root/scripts/scenes-table.sh" "$work/frames" \
   "$real/wrgbd-scenes/table_1.mat" "$work/models" >/dev/null 2>&1 || { echo "process: training the chain's models failed" >&2; exit 1; }
-"$bin/ccvfh-grasp" -q --print-robot ur5 --output "$work/robot.json"
+# The robot stands beside the table as in scripts/grasp-real.sh: a place pose for each class, the
+# base placed from the frame's support plane, so that the chain plans real picks.
+PATH=$bin:$PATH table1_robot "$work/robot-base.json"
+"$bin/ccvfh-segment" -q "$chain_frame" --output "$work/chain-seg"
+"$bin/ccvfh-dataset" -q robot-for-plane "$work/chain-seg/segments.json" --robot "$work/robot-base.json" \
+  --output "$work/robot.json"
 a=$(median_ms "$runs" ours_chain); b=$(median_ms "$runs" pcl_chain)
 row "whole chain, one table_1 frame (4 processes)" "$a" "$b" "$(ratio "$a" "$b")x"
 a=$(median_ms "$runs" ours_chain); b=$(median_ms 3 pcl_chain_full)

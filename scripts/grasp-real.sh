@@ -11,6 +11,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 PIPELINE_NAME=grasp-real
 source "$root/scripts/lib/pipeline.sh"
+source "$root/scripts/lib/table1-robot.sh"
 [[ $# -eq 3 ]] || die "usage: scripts/grasp-real.sh FRAMES_DIR LABELS_MAT OUT_DIR"
 frames=$1 mat=$2 out=$3
 require_tools ccvfh-segment ccvfh-eval ccvfh-grasp ccvfh-dataset
@@ -19,11 +20,8 @@ mapfile -t pngs < <(find "$frames" -maxdepth 1 -name '*.png' ! -name '*_depth.pn
 (( ${#pngs[@]} > 0 )) || die "$frames holds no colour PNG"
 step "segment ${#pngs[@]} frames" "$out/segments" ccvfh-segment -q "${pngs[@]}" --jobs "${JOBS:-$(nproc)}" \
   --method organized --seed 1 --output "$out/segments"
-# The default robot and a place pose for each class of the video, 10 cm above the table.
 base=$out/robot-base.json
-ccvfh-grasp --print-robot ur5 --output "$base.tmp"
-sed -i 's/^  "place": {$/  "place": {"cap": {"position": [0.3, 0.45, 0.1]}, "coffee_mug": {"position": [0.1, 0.45, 0.1]}, "bowl": {"position": [-0.1, 0.45, 0.1]}, "soda_can": {"position": [0.3, -0.45, 0.1]}, "flashlight": {"position": [0.1, -0.45, 0.1]},/' "$base.tmp"
-mv "$base.tmp" "$base"
+table1_robot "$base"
 for png in "${pngs[@]}"; do
   stem=$(basename "$png" .png) n=${stem##*_} seg=$out/segments/$stem dir=$out/frames/$stem
   mkdir -p "$dir"

@@ -17,48 +17,80 @@ constexpr std::size_t kMinPoints = 30;
 struct Side {                          // side points in plane coordinates
   std::vector<Eigen::Vector2d> q;
   std::vector<int> bin;
+  // The points of each bin, in their order in q: bin b's are order[start[b] .. start[b + 1]).
+  std::vector<std::size_t> order, start;
+  void groupByBin(int bins) {
+    start.assign(static_cast<std::size_t>(bins) + 1, 0);
+    for (int b : bin) ++start[static_cast<std::size_t>(b) + 1];
+    for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
+    order.resize(q.size());
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < q.size(); ++i) order[next[static_cast<std::size_t>(bin[i])]++] = i;
+  }
 };
 
 constexpr double kTruncate = 0.01;  // m: residuals are capped here, so that a handle or a stray point weighs little
 
 // Per-bin radius (median distance from c) and the mean truncated residual of the side points.
-double revolutionCost(const Side& s, int bins, const Eigen::Vector2d& c, std::vector<double>* radii = nullptr) {
-  std::vector<std::vector<double>> d(static_cast<std::size_t>(bins));
-  for (std::size_t i = 0; i < s.q.size(); ++i) d[static_cast<std::size_t>(s.bin[i])].push_back((s.q[i] - c).norm());
+// A search only needs to know that a centre is worse than its best so far: the sum only grows, so
+// it stops once it exceeds `give_up` (the mean), and the result is then some value > give_up.
+// `scratch` is reused between calls; the bins' distances are in the same order as the points.
+double revolutionCost(const Side& s, int bins, const Eigen::Vector2d& c, std::vector<double>& scratch,
+                      std::vector<double>* radii = nullptr, double give_up = 1e300) {
   double cost = 0;
+  const double n = static_cast<double>(s.q.size());
   if (radii) radii->assign(static_cast<std::size_t>(bins), -1);
   for (int b = 0; b < bins; ++b) {
-    auto& v = d[static_cast<std::size_t>(b)];
-    if (v.empty()) continue;
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-    const double r = v[v.size() / 2];
+    const std::size_t b0 = s.start[static_cast<std::size_t>(b)], b1 = s.start[static_cast<std::size_t>(b) + 1];
+    if (b0 == b1) continue;
+    scratch.resize(b1 - b0);
+    for (std::size_t i = b0; i < b1; ++i) scratch[i - b0] = (s.q[s.order[i]] - c).norm();
+    std::nth_element(scratch.begin(), scratch.begin() + static_cast<long>(scratch.size() / 2), scratch.end());
+    const double r = scratch[scratch.size() / 2];
     if (radii) (*radii)[static_cast<std::size_t>(b)] = r;
-    for (double x : v) cost += std::min(std::abs(x - r), kTruncate);
+    for (double x : scratch) cost += std::min(std::abs(x - r), kTruncate);
+    if (cost / n > give_up) return cost / n;
   }
-  return cost / static_cast<double>(s.q.size());
+  return cost / n;
 }
 
 // The axis by exhaustive search, coarse then fine, around the visible centroid (the origin of
 // `s`): the visible half of a body leaves a least-squares circle fit free to slide to a wide,
 // flat circle, and a handle pulls it; the truncated cost over a grid has neither problem.
-Eigen::Vector2d searchAxis(const Side& s, int bins) {
-  // The coarse pass on every k-th point (at most 400): it only has to land within a step.
-  Side coarse;
-  const std::size_t stride = std::max<std::size_t>(1, s.q.size() / 400);
-  for (std::size_t i = 0; i < s.q.size(); i += stride) coarse.q.push_back(s.q[i]), coarse.bin.push_back(s.bin[i]);
+Side everyKth(const Side& s, int bins, std::size_t at_most) {
+  if (s.q.size() <= at_most) return s;
+  Side out;
+  const std::size_t stride = std::max<std::size_t>(1, s.q.size() / at_most);
+  for (std::size_t i = 0; i < s.q.size(); i += stride) out.q.push_back(s.q[i]), out.bin.push_back(s.bin[i]);
+  out.groupByBin(bins);
+  return out;
+}
+
+Eigen::Vector2d searchAxis(const Side& s, int bins, std::vector<double>& scratch) {
+  // The coarse pass on every k-th point (k = n / 400: 400 to 800 of them): it only has to land
+  // within a step. The fine pass likewise on 4000 to 8000, some 200 per 1 cm bin of a tall
+  // object: the median radius of a bin is then known to a tenth of the depth noise, and a window
+  // blind of 60k points costs what an object does.
+  const Side coarse = everyKth(s, bins, 400), fine = everyKth(s, bins, 4000);
   Eigen::Vector2d best = Eigen::Vector2d::Zero();
-  double best_cost = 1e300;
   for (const auto& [half, step] : {std::pair<double, double>{0.10, 0.005}, {0.006, 0.001}}) {
-    const Side& pts = step > 0.002 ? coarse : s;
+    const Side& pts = step > 0.002 ? coarse : fine;
     const Eigen::Vector2d centre = best;
-    best_cost = 1e300;
-    const int n = static_cast<int>(std::round(half / step));
-    for (int i = -n; i <= n; ++i)
-      for (int j = -n; j <= n; ++j) {
-        const Eigen::Vector2d c = centre + step * Eigen::Vector2d(i, j);
-        const double cost = revolutionCost(pts, bins, c);
-        if (cost < best_cost - 1e-15) best_cost = cost, best = c;
-      }
+    // The grid's cells from the middle out: the axis is near the visible centroid, so the best
+    // cost comes early and most of the far cells give up after a few bins. The result is the
+    // lowest cost, ties to the first cell in row order, whatever the visiting order.
+    const int n = static_cast<int>(std::round(half / step)), side = 2 * n + 1;
+    std::vector<int> cells(static_cast<std::size_t>(side * side));
+    for (int k = 0; k < side * side; ++k) cells[static_cast<std::size_t>(k)] = k;
+    auto ring = [&](int k) { return std::max(std::abs(k / side - n), std::abs(k % side - n)); };
+    std::stable_sort(cells.begin(), cells.end(), [&](int a, int b) { return ring(a) < ring(b); });
+    double best_cost = 1e300;
+    int best_cell = -1;
+    for (int k : cells) {
+      const Eigen::Vector2d c = centre + step * Eigen::Vector2d(k / side - n, k % side - n);
+      const double cost = revolutionCost(pts, bins, c, scratch, nullptr, best_cost);
+      if (cost < best_cost || (cost == best_cost && k < best_cell)) best_cost = cost, best_cell = k, best = c;
+    }
   }
   return best;
 }
@@ -282,9 +314,10 @@ ObjectExtent estimateObjectExtent(const std::vector<Eigen::Vector3d>& points, co
 
   // Revolution: the axis by search, then least squares on the points near the surface it
   // gives (3 robust sigmas, at least 4 mm: not the handle), kept only if it stays close.
-  std::vector<double> r;
-  const Eigen::Vector2d axis = searchAxis(side, bins);
-  const double rev_cost = revolutionCost(side, bins, axis, &r);
+  std::vector<double> r, scratch;
+  side.groupByBin(bins);
+  const Eigen::Vector2d axis = searchAxis(side, bins, scratch);
+  const double rev_cost = revolutionCost(side, bins, axis, scratch, &r);
   std::vector<char> keep(side.q.size(), 1);
   std::vector<double> res(side.q.size());
   for (std::size_t i = 0; i < side.q.size(); ++i)

@@ -54,7 +54,7 @@ class SceneCache {
   }
   struct Entry {
     SegmentedScene scene;
-    std::vector<ObjectExtent> extents;
+    SceneGeometry geometry;
   };
   const Entry* get(const std::string& segments, const RobotModel& robot) {
     auto it = scenes_.find(segments);
@@ -64,7 +64,7 @@ class SceneCache {
     auto e = std::make_unique<Entry>();
     e->scene = readSegments(segments);
     loadScenePoints(e->scene, c->second);
-    e->extents = objectExtents(e->scene, robot);
+    e->geometry = sceneGeometry(e->scene, robot);
     return (scenes_[segments] = std::move(e)).get();
   }
 
@@ -98,7 +98,7 @@ std::string collisionFailure(const json& plan, const json& o, const RobotModel& 
   const Eigen::Vector3d back = grasp.translation() - robot.approach_offset * grasp.linear().col(2);
   if ((pre.translation() - back).norm() > 1e-6 || poseError(pre, grasp).rotation > 1e-6)
     return "pre_grasp is not approach_offset back along the grasp's approach (the swept path is not the checked one)";
-  GraspScene gs = graspScene(entry->scene, k, entry->extents, robot, options);
+  GraspScene gs = graspScene(entry->scene, k, entry->geometry, robot, options);
   GraspCandidate c;
   c.approach = o["grasp"].value("approach", std::string());
   c.pose = grasp;

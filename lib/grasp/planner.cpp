@@ -1,5 +1,6 @@
 #include "grasp/planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <system_error>
@@ -188,11 +189,11 @@ json candidateJson(const GraspCandidate& c) {
 
 // The search planner for one object: candidates in order of preference, each checked for width,
 // collisions and the table, the first that passes them and has IK for all five waypoints taken.
-Solved searchGrasp(const SegmentedScene& scene, std::size_t k, const std::vector<ObjectExtent>& extents,
+Solved searchGrasp(const SegmentedScene& scene, std::size_t k, const SceneGeometry& geometry,
                    const RobotModel& robot, const PlanOptions& options, const PlacePose& place, const Joints& previous,
                    const std::string& previous_name, json& o) {
   const SegmentedObject& object = scene.objects[k];
-  const GraspScene gs = graspScene(scene, k, extents, robot, options);
+  const GraspScene gs = graspScene(scene, k, geometry, robot, options);
   const ObjectExtent& x = gs.extent;
   std::vector<GraspCandidate> cands = graspCandidates(gs.grasp_point, Eigen::Vector3d::Zero(), gs, options.candidates);
   Solved best;
@@ -302,6 +303,7 @@ void PlanOptions::check() const {
     throw io::InputError("--grasp-point must be object-centre or visible-centroid (it is \"" + grasp_point + "\")");
   if (approach != "search" && approach != "paper")
     throw io::InputError("--approach must be search or paper (it is \"" + approach + "\")");
+  if (jobs < 0) throw io::InputError("--jobs must be 0 (all cores) or more (it is " + std::to_string(jobs) + ")");
   candidates.check();
   ik.check();
 }
@@ -341,6 +343,12 @@ SegmentedScene readSegments(const fs::path& file) {
       obj.variances = vec3(o["principal_variances"], where + ".principal_variances", file);
       if (obj.variances.minCoeff() < 0) throw io::InputError(file, where + ".principal_variances must be >= 0");
       obj.has_axes = true;
+    }
+    if (o.contains("pixel_box") && !o["pixel_box"].is_null()) {
+      const auto box = io::requireKey<std::vector<int>>(o, "pixel_box", file);
+      if (box.size() != 4 || box[0] < 0 || box[1] < 0 || box[2] <= 0 || box[3] <= 0)
+        throw io::InputError(file, where + ".pixel_box must be x y width height (width and height > 0)");
+      std::copy(box.begin(), box.end(), obj.pixel_box.begin());
     }
     for (const auto& other : s.objects)
       if (other.id == obj.id) throw io::InputError(file, where + ": object id " + std::to_string(obj.id) + " twice");
@@ -443,7 +451,7 @@ json planGrasps(const std::vector<SegmentedScene>& scenes, const std::vector<Pre
   json objects = json::array();
   const Eigen::Vector3d up(0, 0, 1);
   for (const SegmentedScene& scene : scenes) {
-    const std::vector<ObjectExtent> extents = needs_points ? objectExtents(scene, robot) : std::vector<ObjectExtent>();
+    const SceneGeometry geometry = needs_points ? sceneGeometry(scene, robot, options.jobs) : SceneGeometry();
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
       const SegmentedObject& object = scene.objects[k];
       json o;
@@ -452,7 +460,7 @@ json planGrasps(const std::vector<SegmentedScene>& scenes, const std::vector<Pre
       o["object"] = object.id;
       o["file"] = object.file;
       GraspFrame g = graspFrame(object, robot, options);
-      if (options.grasp_point == "object-centre") g.point_base = extents[k].centre;
+      if (options.grasp_point == "object-centre") g.point_base = geometry.extents[k].centre;
       o["grasp"] = {{"point_camera", vectorJson(robot.camera_to_base.inverse() * g.point_base)},
                     {"point_base", vectorJson(g.point_base)},
                     {"closing_direction_base", vectorJson(g.closing_base)},
@@ -503,7 +511,7 @@ json planGrasps(const std::vector<SegmentedScene>& scenes, const std::vector<Pre
               o["reason"] = solved.failure;
             }
           } else {
-            const Solved solved = searchGrasp(scene, k, extents, robot, options, place->second, previous, previous_name, o);
+            const Solved solved = searchGrasp(scene, k, geometry, robot, options, place->second, previous, previous_name, o);
             if (o["status"] == "planned") {
               previous = solved.last;
               previous_name = o["id"].get<std::string>() + " place";

@@ -32,6 +32,7 @@ struct PlanOptions {
   std::string grasp_point = "object-centre";  // or "visible-centroid" (the paper's)
   std::string approach = "search";            // or "paper": one top-down yaw, no width or collision check
   CandidateOptions candidates;
+  int jobs = 0;  // threads fitting the objects' shapes (0: all cores); the plan does not depend on it
   void check() const;
 };
 
@@ -44,6 +45,9 @@ struct SegmentedObject {
   std::array<Eigen::Vector3d, 3> axes{};        // unit rows, descending variance
   Eigen::Vector3d variances = Eigen::Vector3d::Zero();
   bool has_axes = false;
+  // x, y, width, height of an object cut from an organised scene (its cloud is that crop);
+  // width 0 when segments.json gives none.
+  std::array<int, 4> pixel_box{};
   std::vector<Eigen::Vector3d> cloud_points;    // its cloud (loadScenePoints), camera frame
 };
 
@@ -72,13 +76,21 @@ SegmentedScene readSegments(const std::filesystem::path& segments_json);
 void loadScenePoints(SegmentedScene& scene, const std::string& cloud = "");
 
 // The fitted whole object of each of the scene's objects (same order), in the base frame.
-std::vector<ObjectExtent> objectExtents(const SegmentedScene& scene, const RobotModel& robot);
+// What the checks of every object of a scene share, in the base frame, computed once per scene:
+// each object's fitted whole object (same order as scene.objects), the scene's points, and each
+// fitted solid sampled every 5 mm. The objects are fitted on `jobs` threads (0: all cores); the
+// result does not depend on it.
+struct SceneGeometry {
+  std::vector<ObjectExtent> extents;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::vector<Eigen::Vector3d>> solid_samples;
+};
+SceneGeometry sceneGeometry(const SegmentedScene& scene, const RobotModel& robot, int jobs = 0);
 
 // The geometry the candidate checks see for scene.objects[k], in the base frame: its points, the
-// other points of the scene and the other objects' fitted solids (`extents`, objectExtents), the
-// support plane. The grasp point is the extent's centre or the visible centroid, as
-// options.grasp_point says.
-GraspScene graspScene(const SegmentedScene& scene, std::size_t k, const std::vector<ObjectExtent>& extents,
+// other points of the scene and the other objects' fitted solids, the support plane. The grasp
+// point is the extent's centre or the visible centroid, as options.grasp_point says.
+GraspScene graspScene(const SegmentedScene& scene, std::size_t k, const SceneGeometry& geometry,
                       const RobotModel& robot, const PlanOptions& options);
 
 // Top-down grasp of one object in the base frame.

@@ -1,6 +1,8 @@
 // The points the candidate checks need: the scene cloud segments.json was made from, and which
 // of its points belong to which object (the object clouds are copies of scene points).
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <unordered_map>
 
@@ -8,6 +10,7 @@
 #include "io/camera_intrinsics.hpp"
 #include "io/cloud_io.hpp"
 #include "io/input_error.hpp"
+#include "io/parallel_for.hpp"
 
 namespace ccvfh::grasp {
 namespace {
@@ -51,25 +54,55 @@ void loadScenePoints(SegmentedScene& scene, const std::string& cloud) {
   const io::LoadedCloud lc = io::loadCloud(path, lo);
   scene.cloud = path.string();
   scene.scene_points.clear();
-  std::unordered_map<PointKey, std::size_t, PointKeyHash> index;
-  for (const auto& p : lc.cloud->points) {
+  // An object cut from an organised scene is the crop of its pixel box (ccvfh-segment), so its
+  // points are found at their pixels; any other object cloud through a hash of the coordinates,
+  // built only when one needs it (hashing a frame's 300k points had been a third of planning).
+  const std::size_t W = lc.cloud->width, H = lc.cloud->height;
+  const bool organised = H > 1 && W * H == lc.cloud->points.size();
+  std::vector<std::int32_t> at_pixel(organised ? W * H : 0, -1);
+  scene.scene_points.reserve(lc.cloud->points.size());
+  for (std::size_t i = 0; i < lc.cloud->points.size(); ++i) {
+    const auto& p = lc.cloud->points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    index.emplace(keyOf(p.x, p.y, p.z), scene.scene_points.size());
+    if (organised) at_pixel[i] = static_cast<std::int32_t>(scene.scene_points.size());
     scene.scene_points.emplace_back(p.x, p.y, p.z);
   }
+  std::unordered_map<PointKey, std::size_t, PointKeyHash> index;
+  auto byCoordinates = [&](float x, float y, float z) -> long {
+    if (index.empty())
+      for (std::size_t i = 0; i < scene.scene_points.size(); ++i) {
+        const Eigen::Vector3d& q = scene.scene_points[i];
+        index.emplace(keyOf(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z())), i);
+      }
+    const auto it = index.find(keyOf(x, y, z));
+    return it == index.end() ? -1 : static_cast<long>(it->second);
+  };
   scene.owner.assign(scene.scene_points.size(), 0);
   for (SegmentedObject& o : scene.objects) {
     if (o.file.empty()) throw io::InputError(scene.segments_file, "object " + std::to_string(o.id) + " has no \"file\"",
                                              "planning needs each object's cloud (ccvfh-segment writes it)");
     const fs::path file = scene.segments_file.parent_path() / o.file;
     const io::LoadedCloud oc = io::loadCloud(file);
+    const auto& [bx, by, bw, bh] = o.pixel_box;
+    const bool crop = organised && bw > 0 && oc.cloud->width == static_cast<std::uint32_t>(bw) &&
+                      oc.cloud->height == static_cast<std::uint32_t>(bh) && static_cast<std::size_t>(bx + bw) <= W &&
+                      static_cast<std::size_t>(by + bh) <= H;
     o.cloud_points.clear();
+    o.cloud_points.reserve(std::min(o.points, oc.cloud->points.size()));
     std::size_t matched = 0;
-    for (const auto& p : oc.cloud->points) {
+    for (std::size_t i = 0; i < oc.cloud->points.size(); ++i) {
+      const auto& p = oc.cloud->points[i];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
       o.cloud_points.emplace_back(p.x, p.y, p.z);
-      const auto it = index.find(keyOf(p.x, p.y, p.z));
-      if (it != index.end() && scene.owner[it->second] == 0) scene.owner[it->second] = o.id, ++matched;
+      long at = -1;
+      if (crop) {
+        const std::size_t w = static_cast<std::size_t>(bw);
+        const std::size_t u = static_cast<std::size_t>(bx) + i % w, v = static_cast<std::size_t>(by) + i / w;
+        at = at_pixel[v * W + u];
+        if (at >= 0 && scene.scene_points[at] != o.cloud_points.back()) at = -1;
+      }
+      if (at < 0) at = byCoordinates(p.x, p.y, p.z);
+      if (at >= 0 && scene.owner[at] == 0) scene.owner[at] = o.id, ++matched;
     }
     if (o.cloud_points.empty() || matched < o.cloud_points.size() * 9 / 10)
       throw io::InputError(file, "its points are not points of the scene cloud " + path.string(),
@@ -87,21 +120,31 @@ Eigen::Vector4d basePlane(const SegmentedScene& scene, const Eigen::Isometry3d& 
 }
 }  // namespace
 
-std::vector<ObjectExtent> objectExtents(const SegmentedScene& scene, const RobotModel& robot) {
+SceneGeometry sceneGeometry(const SegmentedScene& scene, const RobotModel& robot, int jobs) {
   const Eigen::Isometry3d& T = robot.camera_to_base;
   const Eigen::Vector4d plane_b = basePlane(scene, T);
-  std::vector<ObjectExtent> out;
-  for (const SegmentedObject& o : scene.objects) {
-    std::vector<Eigen::Vector3d> pts;
-    for (const auto& p : o.cloud_points) pts.push_back(T * p);
-    out.push_back(estimateObjectExtent(pts, plane_b));
-  }
-  return out;
+  SceneGeometry g;
+  g.extents.resize(scene.objects.size());
+  g.solid_samples.resize(scene.objects.size());
+  io::parallelFor(
+      scene.objects.size(), jobs,
+      [&](std::size_t k) {
+        std::vector<Eigen::Vector3d> pts;
+        pts.reserve(scene.objects[k].cloud_points.size());
+        for (const auto& p : scene.objects[k].cloud_points) pts.push_back(T * p);
+        g.extents[k] = estimateObjectExtent(pts, plane_b);
+        g.solid_samples[k] = g.extents[k].surfaceSamples(0.005);
+      },
+      nullptr);
+  g.points.reserve(scene.scene_points.size());
+  for (const auto& p : scene.scene_points) g.points.push_back(T * p);
+  return g;
 }
 
-GraspScene graspScene(const SegmentedScene& scene, std::size_t k, const std::vector<ObjectExtent>& extents,
+GraspScene graspScene(const SegmentedScene& scene, std::size_t k, const SceneGeometry& geometry,
                       const RobotModel& robot, const PlanOptions& options) {
   const SegmentedObject& object = scene.objects[k];
+  const std::vector<ObjectExtent>& extents = geometry.extents;
   GraspScene g;
   const Eigen::Isometry3d& T = robot.camera_to_base;
   for (const auto& p : object.cloud_points) g.target.push_back(T * p);
@@ -117,13 +160,13 @@ GraspScene graspScene(const SegmentedScene& scene, std::size_t k, const std::vec
     if (g.up.dot(p) + g.plane_offset <= options.candidates.table_band) return;
     g.obstacles.push_back(p);
   };
-  for (std::size_t i = 0; i < scene.scene_points.size(); ++i)
-    if (scene.owner[i] != object.id) add(T * scene.scene_points[i]);
+  for (std::size_t i = 0; i < geometry.points.size(); ++i)
+    if (scene.owner[i] != object.id) add(geometry.points[i]);
   // The other objects' hidden backs: their fitted solids, sampled. The camera sees a neighbour's
   // front only; the fingers may pass behind it.
   for (std::size_t j = 0; j < scene.objects.size(); ++j)
     if (j != k && (extents[j].centre - g.grasp_point).norm() < reach + 0.3)
-      for (const auto& p : extents[j].surfaceSamples(0.005)) add(p);
+      for (const auto& p : geometry.solid_samples[j]) add(p);
   return g;
 }
 

@@ -252,6 +252,42 @@ TEST(GraspTool, PlansASyntheticSceneWithinOneCentimetreAndPassesCheck) {
   EXPECT_EQ(ccvfh::test::readText(dir / "plan.json"), ccvfh::test::readText(dir / "plan2.json"));
 }
 
+// The objects of a segmented organised scene are found at their pixels (segments.json pixel_box),
+// any other object cloud by its coordinates: both give the same plan, and so does any --jobs.
+TEST(GraspTool, ThePlanIsTheSameForAnyJobsAndWithoutPixelBoxes) {
+  ScratchDir dir;
+  const auto d = [&](const std::string& name) { return shellQuote((dir / name).string()); };
+  ASSERT_EQ(runTool("ccvfh-synth", "-q scenes --count 1 --seed 3 --output " + d("scenes")).exit_code, 0);
+  ASSERT_EQ(runTool("ccvfh-segment", "-q " + d("scenes/scene_000.pcd") + " --output " + d("seg")).exit_code, 0);
+  ASSERT_EQ(runTool("ccvfh-grasp", "-q --print-robot ur5 --output " + d("base.json")).exit_code, 0);
+  ASSERT_EQ(runTool("ccvfh-dataset", "-q robot-for-plane " + d("seg/segments.json") + " --robot " + d("base.json") +
+                                         " --output " + d("robot.json")).exit_code, 0);
+  json seg = json::parse(ccvfh::test::readText(dir / "seg/segments.json"));
+  ASSERT_GE(seg["objects"].size(), 2u);
+  std::string predictions = "id,label,predicted,score\n";
+  for (json& o : seg["objects"]) {
+    ASSERT_TRUE(o["pixel_box"].is_array()) << o.dump();
+    predictions += seg["input"]["path"].get<std::string>() + "#" + std::to_string(o["id"].get<int>()) + ",,ball,1\n";
+    o.erase("pixel_box");
+  }
+  ccvfh::test::writeText(dir / "predictions.csv", predictions);
+  ccvfh::test::writeText(dir / "seg/no-boxes.json", seg.dump(1));
+  auto plan = [&](const std::string& segments, const std::string& jobs) {
+    const std::string out = "plan-" + jobs + ".json";
+    const auto r = runTool("ccvfh-grasp", "-q --jobs " + jobs + " --segments " + d(segments) + " --predictions " +
+                                              d("predictions.csv") + " --robot " + d("robot.json") + " --output " + d(out));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return json::parse(ccvfh::test::readText(dir / out));
+  };
+  const json one = plan("seg/segments.json", "1"), two = plan("seg/segments.json", "2");
+  EXPECT_EQ(one.dump(), two.dump());
+  EXPECT_GT(one["summary"]["planned"].get<int>(), 0) << one["summary"].dump();
+  json with = one["objects"], without = plan("seg/no-boxes.json", "0")["objects"];
+  for (json* objects : {&with, &without})
+    for (json& o : *objects) o.erase("segments");  // the segments.json path
+  EXPECT_EQ(with.dump(), without.dump()) << "the objects' plans differ with and without pixel boxes";
+}
+
 // PCD text of points (camera frame); the same text for the scene and an object gives the same floats.
 std::string pcdText(const std::vector<Eigen::Vector3d>& points) {
   std::string s = "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " +
