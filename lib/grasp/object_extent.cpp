@@ -67,13 +67,14 @@ Side everyKth(const Side& s, int bins, std::size_t at_most) {
 }
 
 Eigen::Vector2d searchAxis(const Side& s, int bins, std::vector<double>& scratch) {
-  // The coarse pass on every k-th point (k = n / 400: 400 to 800 of them): it only has to land
-  // within a step. The fine pass likewise on 4000 to 8000, some 200 per 1 cm bin of a tall
+  // The coarse passes (10 mm over +-10 cm, then 5 mm over +-1 cm) on every k-th point (k = n / 400:
+  // 400 to 800 of them): they only have to land in the basin of the truncated cost, which is about
+  // 2 cm wide (the residuals grow by half the offset until the 1 cm cap). The fine pass likewise on 4000 to 8000, some 200 per 1 cm bin of a tall
   // object: the median radius of a bin is then known to a tenth of the depth noise, and a window
   // blind of 60k points costs what an object does.
   const Side coarse = everyKth(s, bins, 400), fine = everyKth(s, bins, 4000);
   Eigen::Vector2d best = Eigen::Vector2d::Zero();
-  for (const auto& [half, step] : {std::pair<double, double>{0.10, 0.005}, {0.006, 0.001}}) {
+  for (const auto& [half, step] : {std::pair<double, double>{0.10, 0.01}, {0.01, 0.005}, {0.006, 0.001}}) {
     const Side& pts = step > 0.002 ? coarse : fine;
     const Eigen::Vector2d centre = best;
     // The grid's cells from the middle out: the axis is near the visible centroid, so the best
