@@ -85,8 +85,9 @@ void loadScenePoints(SegmentedScene& scene, const std::string& cloud) {
     const io::LoadedCloud oc = io::loadCloud(file);
     const auto& [bx, by, bw, bh] = o.pixel_box;
     const bool crop = organised && bw > 0 && oc.cloud->width == static_cast<std::uint32_t>(bw) &&
-                      oc.cloud->height == static_cast<std::uint32_t>(bh) && static_cast<std::size_t>(bx + bw) <= W &&
-                      static_cast<std::size_t>(by + bh) <= H;
+                      oc.cloud->height == static_cast<std::uint32_t>(bh) &&
+                      static_cast<std::size_t>(bx) + static_cast<std::size_t>(bw) <= W &&
+                      static_cast<std::size_t>(by) + static_cast<std::size_t>(bh) <= H;
     o.cloud_points.clear();
     o.cloud_points.reserve(std::min(o.points, oc.cloud->points.size()));
     std::size_t matched = 0;
