@@ -18,6 +18,19 @@ constexpr int kPlaneGridStep = 4;  // plane candidates: every 4th pixel in each 
 // noise on both: what stands more than this outside it stands on something else.
 constexpr float kSupportMargin = 0.02f;
 constexpr float kOutlineBand = 0.02f;
+// What stands behind the table on the floor (a wall, a shelf unit, a cupboard) is seen to go on
+// down past the table's edge; an object on the table ends at the table top. A part is behind the
+// table when, in this share of its image columns, its surface followed down from its lowest pixel
+// reaches kBelowTable under the table's plane within kBelowSteps pixels. Over every part of mOSD
+// learn and dev (180) and of 60 synthetic background and cropped scenes (229 objects) the share
+// of an object is 0; walls, shelves and blinds behind the table reach 0.002-0.91 (docs/segment.md,
+// step 6; 0.02-0.5 lose no object on any set, lower shares drop more background).
+constexpr float kBelowShare = 0.02f;
+constexpr float kBelowTable = 0.02f;
+constexpr int kBelowSteps = 40;
+// Down a wall seen from above each pixel is a little farther; down the image on the table top,
+// nearer. A step nearer than this (beyond noise) ends the walk.
+constexpr float kNearerStep = 0.005f;
 
 // Planes tried beyond --max-planes when the largest ones face sideways: a corner shows two walls.
 constexpr int kMaxWalls = 2;
@@ -93,11 +106,46 @@ float SupportOutline::insideBy(const Eigen::Vector3f& p) const {
   return d;
 }
 
+float reachesBelowSupport(const io::Cloud& cloud, const std::vector<int>& part, const Eigen::Vector4f& plane,
+                          float tolerance, int max_steps) {
+  const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
+  if (part.empty() || h < 2) return 0.0f;
+  int u0 = w, u1 = -1;
+  for (int i : part) u0 = std::min(u0, i % w), u1 = std::max(u1, i % w);
+  std::vector<int> lowest(static_cast<std::size_t>(u1 - u0 + 1), -1);  // per column, the part's lowest row
+  for (int i : part) {
+    int& l = lowest[static_cast<std::size_t>(i % w - u0)];
+    l = std::max(l, i / w);
+  }
+  std::size_t columns = 0, below = 0;
+  for (int u = u0; u <= u1; ++u) {
+    const int v0 = lowest[static_cast<std::size_t>(u - u0)];
+    if (v0 < 0) continue;
+    ++columns;
+    Eigen::Vector3f prev = cloud[v0 * w + u].getVector3fMap();
+    for (int v = v0 + 1; v < h && v <= v0 + max_steps; ++v) {
+      const auto& q = cloud[v * w + u];
+      if (!std::isfinite(q.z)) break;
+      const Eigen::Vector3f p = q.getVector3fMap();
+      if ((p - prev).norm() > std::max(tolerance, 6.0f * io::kinectAxialSigma(prev.z())) ||
+          p.z() < prev.z() - kNearerStep)
+        break;
+      if (plane.head<3>().dot(p) + plane[3] < -kBelowTable) {
+        ++below;
+        break;
+      }
+      prev = p;
+    }
+  }
+  return columns ? static_cast<float>(below) / static_cast<float>(columns) : 0.0f;
+}
+
 std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
-                                             const SupportOutline& outline) {
+                                             const SupportOutline& outline, float tolerance) {
   if (outline.hull.size() < 3) return parts;
   std::vector<std::vector<int>> out;
   for (auto& part : parts) {
+    if (reachesBelowSupport(cloud, part, outline.plane, tolerance, kBelowSteps) >= kBelowShare) continue;
     // Every 4th point says as much as all of them.
     std::size_t inside = 0, tested = 0;
     for (std::size_t k = 0; k < part.size(); k += 4, ++tested)
@@ -172,6 +220,7 @@ std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptio
     for (int i = nextSet(keep.data(), 0, np); i < np; i = nextSet(keep.data(), i + 1, np))
       if (heightAbove(c, cloud[i]) <= min_height) keep[i] = 0;
     if (outline && opt.within_support) {
+      outline->plane = c;
       outline->e1 = c.head<3>().unitOrthogonal();
       outline->e2 = c.head<3>().cross(outline->e1);
       outline->hull = supportHull(cloud, support_inlier, opt.cluster_tolerance, opt.min_plane_inliers, outline->e1,

@@ -14,6 +14,7 @@ namespace ccvfh::segment {
 struct SupportOutline {
   Eigen::Vector3f e1 = Eigen::Vector3f::UnitX(), e2 = Eigen::Vector3f::UnitY();
   std::vector<Eigen::Vector2f> hull;  // counter-clockwise; fewer than 3 vertices: unknown
+  Eigen::Vector4f plane = Eigen::Vector4f::Zero();  // the support plane (segmentation.hpp's convention)
   // Signed distance (m) of p's projection from the outline, positive inside; +inf when unknown.
   float insideBy(const Eigen::Vector3f& p) const;
 };
@@ -34,7 +35,19 @@ void clearPlaneBand(const io::Cloud& cloud, const SegmentOptions& opt, const Eig
 // The parts that stand on the support: at least a tenth of their points lie, seen from above, within
 // its outline (plus 2 cm). Not all: a book or a box may reach beyond the visible table, or cover
 // it up to the image border. A part wholly outside stands on something else (a sill, a shelf).
+// Nor does a part that goes on below the support's plane in 2 % of its columns or more
+// (reachesBelowSupport): what is on a table ends at the table top, what stands behind it on the
+// floor (a wall, a shelf unit, a cupboard) is seen to go on down past the table's edge.
+// `tolerance` is the links' (--cluster-tolerance; 6 sigma_z beyond).
 std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
-                                             const SupportOutline& outline);
+                                             const SupportOutline& outline, float tolerance);
+
+// The share of `part`'s image columns in which its surface, followed down the image from its lowest
+// pixel (each pixel within the link tolerance of the one above it and no nearer the camera, as
+// down a wall seen from above; the table top, coming nearer, stops it), reaches 2 cm below
+// `plane` within `max_steps` pixels (a hole or a depth jump ends the walk). 0 for an object standing
+// on a table: under its foot is the table top.
+float reachesBelowSupport(const io::Cloud& cloud, const std::vector<int>& part, const Eigen::Vector4f& plane,
+                          float tolerance, int max_steps);
 
 }  // namespace ccvfh::segment

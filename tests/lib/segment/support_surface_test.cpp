@@ -1,0 +1,113 @@
+// What stands behind the table on the floor is not on the support (support_surface.hpp,
+// reachesBelowSupport): a ray-cast frame of a table, a box on it and a wall behind the table's back
+// edge, seen from above, with the answer known from the geometry.
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "segment/support_surface.hpp"
+
+namespace ccvfh::segment {
+namespace {
+
+// World: x right, y away from the camera, z up; the table top is z = 0 over x in [-2, 2] (wider
+// than the view) and y in [-0.2, 0.8]; nothing is seen below it but the wall (the floor gives no
+// return).
+struct WallScene {
+  io::Cloud cloud;
+  Eigen::Vector4f plane;  // the table's, in the optical frame, towards the camera
+  std::vector<int> box, wall, table;
+};
+
+enum Hit { kNone, kTable, kBox, kWall };
+
+// 320x240, f = 285, the camera 0.6 m above the table and 0.4 m in front of it, pitched down by 35
+// degrees; the box is 20 x 10 x 10 cm; the wall's plane is y = wall_y, from z = -0.75 to 1.5.
+WallScene renderWallScene(float wall_y) {
+  const int w = 320, h = 240;
+  const float f = 285.0f, cx = 160.0f, cy = 120.0f, pitch = 35.0f * static_cast<float>(M_PI) / 180.0f;
+  const Eigen::Vector3f c(0, -0.4f, 0.6f);
+  const Eigen::Vector3f xc(1, 0, 0), zc(0, std::cos(pitch), -std::sin(pitch));
+  const Eigen::Vector3f yc = zc.cross(xc);  // down in the image
+  const Eigen::Vector3f box_min(-0.1f, 0.3f, 0), box_max(0.1f, 0.4f, 0.1f);
+  WallScene s;
+  s.cloud.width = w;
+  s.cloud.height = h;
+  s.cloud.resize(static_cast<std::size_t>(w) * h);
+  const Eigen::Vector3f up(0, 0, 1);
+  const Eigen::Vector3f n(xc.dot(up), yc.dot(up), zc.dot(up));
+  s.plane << n, c.z();  // the camera is c.z() above the table top
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const Eigen::Vector3f d = xc * ((u - cx) / f) + yc * ((v - cy) / f) + zc;
+      float best = std::numeric_limits<float>::infinity();
+      Hit hit = kNone;
+      if (d.z() < 0) {
+        const float t = -c.z() / d.z();
+        const Eigen::Vector3f p = c + t * d;
+        if (std::abs(p.x()) <= 2.0f && p.y() >= -0.2f && p.y() <= 0.8f) best = t, hit = kTable;
+      }
+      float t0 = 0, t1 = std::numeric_limits<float>::infinity();  // slabs of the box
+      for (int a = 0; a < 3; ++a) {
+        const float lo = (box_min[a] - c[a]) / d[a], hi = (box_max[a] - c[a]) / d[a];
+        t0 = std::max(t0, std::min(lo, hi));
+        t1 = std::min(t1, std::max(lo, hi));
+      }
+      if (t0 <= t1 && t0 < best) best = t0, hit = kBox;
+      if (d.y() > 0) {
+        const float t = (wall_y - c.y()) / d.y();
+        const Eigen::Vector3f p = c + t * d;
+        if (t < best && p.z() >= -0.75f && p.z() <= 1.5f) best = t, hit = kWall;
+      }
+      auto& q = s.cloud[static_cast<std::size_t>(v) * w + u];
+      if (hit == kNone) {
+        q.x = q.y = q.z = std::numeric_limits<float>::quiet_NaN();
+        continue;
+      }
+      const Eigen::Vector3f p = c + best * d - c;
+      q.x = p.dot(xc), q.y = p.dot(yc), q.z = p.dot(zc);
+      const int i = v * w + u;
+      const float height = s.plane.head<3>().dot(q.getVector3fMap()) + s.plane[3];
+      if (hit == kTable) s.table.push_back(i);
+      else if (height > 0.008f) (hit == kBox ? s.box : s.wall).push_back(i);  // what is kept above the table
+    }
+  return s;
+}
+
+TEST(SupportSurface, AWallBehindTheTableGoesOnBelowItsTopAndABoxOnItDoesNot) {
+  const WallScene s = renderWallScene(0.9f);  // 10 cm behind the back edge: the sensor sees past it
+  ASSERT_GT(s.box.size(), 300u);
+  ASSERT_GT(s.wall.size(), 300u);
+  EXPECT_EQ(reachesBelowSupport(s.cloud, s.box, s.plane, 0.02f, 40), 0.0f);
+  // Every column of the wall that is not behind the box shows it going down past the table's edge.
+  EXPECT_GT(reachesBelowSupport(s.cloud, s.wall, s.plane, 0.02f, 40), 0.7f);
+  // Within too few pixels it has not reached 2 cm below the table yet.
+  EXPECT_EQ(reachesBelowSupport(s.cloud, s.wall, s.plane, 0.02f, 1), 0.0f);
+}
+
+TEST(SupportSurface, AWallFlushWithTheTableShowsNothingBelowIt) {
+  // 5 mm behind the back edge the table hides the wall below its top: nothing says it is behind.
+  const WallScene s = renderWallScene(0.805f);
+  ASSERT_GT(s.wall.size(), 300u);
+  EXPECT_EQ(reachesBelowSupport(s.cloud, s.wall, s.plane, 0.02f, 40), 0.0f);
+}
+
+TEST(SupportSurface, PartsOnSupportDropsWhatGoesOnBelowTheTableInsideItsOutline) {
+  const WallScene s = renderWallScene(0.9f);
+  // An outline that holds the wall's foot too, as when the wall crosses the table's band in a
+  // strip large enough to count: the outline alone keeps the wall.
+  SupportOutline outline;
+  outline.plane = s.plane;
+  outline.e1 = s.plane.head<3>().unitOrthogonal();
+  outline.e2 = s.plane.head<3>().cross(outline.e1);
+  outline.hull = {{-10, -10}, {10, -10}, {10, 10}, {-10, 10}};
+  const auto kept = partsOnSupport(s.cloud, {s.box, s.wall}, outline, 0.02f);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept.front(), s.box);
+}
+
+}  // namespace
+}  // namespace ccvfh::segment
