@@ -140,8 +140,30 @@ float reachesBelowSupport(const io::Cloud& cloud, const std::vector<int>& part, 
   return columns ? static_cast<float>(below) / static_cast<float>(columns) : 0.0f;
 }
 
+bool SupportOutline::seenPast(const Eigen::Vector3f& p) const {
+  if (hull.size() < 3) return false;
+  // Cyrus-Beck clipping of the segment from the camera's foot on the plane to p's, seen from above.
+  const Eigen::Vector3f foot = -plane[3] * plane.head<3>();
+  const Eigen::Vector2f a(e1.dot(foot), e2.dot(foot)), b(e1.dot(p), e2.dot(p));
+  float t0 = 0, t1 = 1;
+  for (std::size_t k = 0; k < hull.size(); ++k) {
+    const Eigen::Vector2f e = hull[(k + 1) % hull.size()] - hull[k];
+    const Eigen::Vector2f inward(-e.y(), e.x());  // the hull is counter-clockwise
+    const float at_a = inward.dot(a - hull[k]), along = inward.dot(b - a);
+    if (std::abs(along) < 1e-12f) {
+      if (at_a < 0) return false;
+      continue;
+    }
+    const float t = -at_a / along;
+    if (along > 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
-                                             const SupportOutline& outline, float tolerance) {
+                                             const SupportOutline& outline, float tolerance, float standing_height) {
   if (outline.hull.size() < 3) return parts;
   std::vector<std::vector<int>> out;
   for (auto& part : parts) {
@@ -150,7 +172,20 @@ std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector
     std::size_t inside = 0, tested = 0;
     for (std::size_t k = 0; k < part.size(); k += 4, ++tested)
       inside += outline.insideBy(cloud[part[k]].getVector3fMap()) >= -kSupportMargin;
-    if (inside * 10 >= tested) out.push_back(std::move(part));
+    if (inside * 10 >= tested) {
+      out.push_back(std::move(part));
+      continue;
+    }
+    // Beyond the outline but standing at the table's height, where the table is not seen: on the
+    // table, hidden under and around it by other objects or cut off by the image border. What is
+    // seen past the table (a sill or a shelf at its height behind it) is not on it.
+    std::vector<std::pair<float, int>> height;
+    height.reserve(part.size());
+    for (int i : part) height.emplace_back(heightAbove(outline.plane, cloud[i]), i);
+    const std::size_t q = height.size() / 100;  // the lowest percentile, as a part "stands" in step 5
+    std::nth_element(height.begin(), height.begin() + static_cast<std::ptrdiff_t>(q), height.end());
+    if (height[q].first < standing_height && !outline.seenPast(cloud[height[q].second].getVector3fMap()))
+      out.push_back(std::move(part));
   }
   return out;
 }

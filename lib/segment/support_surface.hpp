@@ -17,6 +17,9 @@ struct SupportOutline {
   Eigen::Vector4f plane = Eigen::Vector4f::Zero();  // the support plane (segmentation.hpp's convention)
   // Signed distance (m) of p's projection from the outline, positive inside; +inf when unknown.
   float insideBy(const Eigen::Vector3f& p) const;
+  // Whether the line of sight from the camera (the origin) to p passes over the outline, seen from
+  // above (both projected onto the plane): p is seen past the support, or on it. False when unknown.
+  bool seenPast(const Eigen::Vector3f& p) const;
 };
 
 // Fits up to opt.max_planes planes by RANSAC on a 1/16 pixel-grid subsample with a depth-dependent
@@ -34,13 +37,16 @@ void clearPlaneBand(const io::Cloud& cloud, const SegmentOptions& opt, const Eig
 
 // The parts that stand on the support: at least a tenth of their points lie, seen from above, within
 // its outline (plus 2 cm). Not all: a book or a box may reach beyond the visible table, or cover
-// it up to the image border. A part wholly outside stands on something else (a sill, a shelf).
+// it up to the image border. A part wholly outside stands on something else (a sill, a shelf),
+// unless its lowest percentile is less than `standing_height` above the plane and it is not seen
+// past the outline (seenPast): then it stands on the table where the table is hidden from view
+// (by other objects, or beyond the image border).
 // Nor does a part that goes on below the support's plane in 2 % of its columns or more
 // (reachesBelowSupport): what is on a table ends at the table top, what stands behind it on the
 // floor (a wall, a shelf unit, a cupboard) is seen to go on down past the table's edge.
 // `tolerance` is the links' (--cluster-tolerance; 6 sigma_z beyond).
 std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
-                                             const SupportOutline& outline, float tolerance);
+                                             const SupportOutline& outline, float tolerance, float standing_height);
 
 // The share of `part`'s image columns in which its surface, followed down the image from its lowest
 // pixel (each pixel within the link tolerance of the one above it and no nearer the camera, as

@@ -1,7 +1,10 @@
-// What stands behind the table on the floor is not on the support (support_surface.hpp,
-// reachesBelowSupport): a ray-cast frame of a table, a box on it and a wall behind the table's back
-// edge, seen from above, with the answer known from the geometry.
+// Which parts stand on the support (support_surface.hpp): what goes on below the table top stands
+// behind the table (a ray-cast frame of a table, a box on it and a wall behind the table's back
+// edge, seen from above), and what stands at the table's height beyond its outline is on it unless
+// it is seen past the table (points placed by hand); the answers are known from the geometry.
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <limits>
 #include <vector>
 
@@ -104,9 +107,61 @@ TEST(SupportSurface, PartsOnSupportDropsWhatGoesOnBelowTheTableInsideItsOutline)
   outline.e1 = s.plane.head<3>().unitOrthogonal();
   outline.e2 = s.plane.head<3>().cross(outline.e1);
   outline.hull = {{-10, -10}, {10, -10}, {10, 10}, {-10, 10}};
-  const auto kept = partsOnSupport(s.cloud, {s.box, s.wall}, outline, 0.02f);
+  const auto kept = partsOnSupport(s.cloud, {s.box, s.wall}, outline, 0.02f, 0.032f);
   ASSERT_EQ(kept.size(), 1u);
   EXPECT_EQ(kept.front(), s.box);
+}
+
+// The table y = 0.5 in the optical frame (the camera 0.5 m above it), its outline the rectangle
+// |x| <= 0.3, 1 <= z <= 1.6 seen from above.
+SupportOutline rectangleOutline() {
+  SupportOutline o;
+  o.plane = Eigen::Vector4f(0, -1, 0, 0.5f);
+  o.e1 = o.plane.head<3>().unitOrthogonal();
+  o.e2 = o.plane.head<3>().cross(o.e1);
+  for (const auto& [x, z] : std::vector<std::pair<float, float>>{{-0.3f, 1}, {0.3f, 1}, {0.3f, 1.6f}, {-0.3f, 1.6f}})
+    o.hull.emplace_back(o.e1.dot(Eigen::Vector3f(x, 0.5f, z)), o.e2.dot(Eigen::Vector3f(x, 0.5f, z)));
+  double area2 = 0;
+  for (std::size_t k = 0; k < o.hull.size(); ++k) {
+    const auto& a = o.hull[k];
+    const auto& b = o.hull[(k + 1) % o.hull.size()];
+    area2 += static_cast<double>(a.x()) * b.y() - static_cast<double>(b.x()) * a.y();
+  }
+  if (area2 < 0) std::reverse(o.hull.begin(), o.hull.end());
+  return o;
+}
+
+TEST(SupportSurface, WhatIsSeenPastTheOutlineIsBehindIt) {
+  const SupportOutline o = rectangleOutline();
+  EXPECT_TRUE(o.seenPast(Eigen::Vector3f(0, 0.5f, 1.8f)));      // behind the far edge
+  EXPECT_TRUE(o.seenPast(Eigen::Vector3f(0, 0.5f, 1.3f)));      // on it
+  EXPECT_FALSE(o.seenPast(Eigen::Vector3f(0.6f, 0.5f, 1.2f)));  // beside it: the sight line misses it
+  EXPECT_FALSE(o.seenPast(Eigen::Vector3f(0, 0.5f, 0.8f)));     // in front of it
+}
+
+TEST(SupportSurface, PartsOnSupportKeepsWhatStandsAtTheTablesHeightWhereTheTableIsNotSeen) {
+  const SupportOutline o = rectangleOutline();
+  io::Cloud cloud;
+  cloud.width = 20;
+  cloud.height = 3;
+  cloud.resize(60);
+  for (auto& p : cloud) p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
+  // Row r holds one part of 20 points rising from `foot` to `foot` + 10 cm above the table at (x, z).
+  auto part = [&](int r, float x, float z, float foot) {
+    std::vector<int> idx;
+    for (int k = 0; k < 20; ++k) {
+      auto& p = cloud[static_cast<std::size_t>(r) * 20 + k];
+      p.x = x, p.y = 0.5f - foot - 0.005f * k, p.z = z;
+      idx.push_back(r * 20 + k);
+    }
+    return idx;
+  };
+  const auto beside = part(0, 0.6f, 1.2f, 0.01f);  // on the table where it is hidden from view
+  const auto behind = part(1, 0.0f, 1.8f, 0.01f);  // a sill at the table's height behind it
+  const auto above = part(2, 0.6f, 1.2f, 0.1f);    // beside it, and 10 cm up: on something else
+  const auto kept = partsOnSupport(cloud, {beside, behind, above}, o, 0.02f, 0.032f);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept.front(), beside);
 }
 
 }  // namespace
