@@ -96,7 +96,9 @@ TEST(ScenesTable, RunsOnRealWashingtonScenesFrames) {
   }
 
   // The objects' own model, trained with the default threshold, calls the training frames'
-  // background unknown: frame 31's two largest segments are the window blinds and the sill.
+  // background unknown: every segment of frame 31 that matches no labelled box is predicted
+  // unknown (the window blinds and the sill, its two largest segments before step 6 of
+  // docs/segment.md dropped what goes on below the table top, are no longer among them).
   const std::string tools = shellQuote(CCVFH_TOOL_DIR);
   const fs::path out = dir / "out";
   const std::string classify =
@@ -106,17 +108,25 @@ TEST(ScenesTable, RunsOnRealWashingtonScenesFrames) {
       shellQuote((out / "color-cvfh" / "model.yml").string()) + " " + shellQuote((dir / "frame31.csv").string()) +
       " --output " + shellQuote((dir / "frame31").string());
   ASSERT_EQ(std::system(classify.c_str()), 0);
-  const auto segments = nlohmann::json::parse(test::readText(out / "segments" / "all" / "table_1_31" / "segments.json"));
-  std::vector<std::pair<int, std::string>> by_size;  // (points, id)
-  for (const auto& o : segments["objects"])
-    by_size.emplace_back(o["points"].get<int>(), segments["input"]["path"].get<std::string>() + "#" +
-                                                     std::to_string(o["id"].get<int>()));
-  std::sort(by_size.rbegin(), by_size.rend());
-  const std::string predictions = test::readText(dir / "frame31" / "predictions.csv");
-  for (std::size_t i = 0; i < 2; ++i) {
-    const std::size_t at = predictions.find(by_size[i].second + ",unknown,unknown,");
-    EXPECT_NE(at, std::string::npos) << by_size[i].second << " (" << by_size[i].first << " points) in\n" << predictions;
+  const auto rows31 = lines(test::readText(dir / "frame31" / "predictions.csv"));
+  ASSERT_FALSE(rows31.empty());
+  EXPECT_EQ(rows31[0], "id,label,predicted,score,svm_class");
+  std::size_t unmatched = 0;
+  for (std::size_t i = 1; i < rows31.size(); ++i) {
+    // id,label,predicted,score,svm_class: the id (a path) may hold anything but the last four fields.
+    std::vector<std::string> field;
+    std::string rest = rows31[i];
+    for (int k = 0; k < 4; ++k) {
+      const std::size_t comma = rest.rfind(',');
+      ASSERT_NE(comma, std::string::npos) << rows31[i];
+      field.insert(field.begin(), rest.substr(comma + 1));
+      rest.resize(comma);
+    }
+    if (field[0] != "unknown") continue;
+    ++unmatched;
+    EXPECT_EQ(field[1], "unknown") << rows31[i];
   }
+  EXPECT_GT(unmatched, 0u);
 
   // Resumable: a second run redoes nothing.
   ASSERT_EQ(runScenesTable(dir, frames, mat), 0) << test::readText(dir / "log");
