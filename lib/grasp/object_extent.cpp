@@ -57,22 +57,25 @@ double revolutionCost(const Side& s, int bins, const Eigen::Vector2d& c, std::ve
 // The axis by exhaustive search, coarse then fine, around the visible centroid (the origin of
 // `s`): the visible half of a body leaves a least-squares circle fit free to slide to a wide,
 // flat circle, and a handle pulls it; the truncated cost over a grid has neither problem.
-Side everyKth(const Side& s, int bins, std::size_t at_most) {
-  if (s.q.size() <= at_most) return s;
-  Side out;
-  const std::size_t stride = std::max<std::size_t>(1, s.q.size() / at_most);
-  for (std::size_t i = 0; i < s.q.size(); i += stride) out.q.push_back(s.q[i]), out.bin.push_back(s.bin[i]);
-  out.groupByBin(bins);
-  return out;
+// Every k-th point of s, k = n / about (so about to 2 x about of them): s itself when k is 1,
+// otherwise the thinned copy, kept in `storage`.
+const Side& everyKth(const Side& s, int bins, std::size_t about, Side& storage) {
+  const std::size_t stride = s.q.size() / about;
+  if (stride <= 1) return s;
+  for (std::size_t i = 0; i < s.q.size(); i += stride) storage.q.push_back(s.q[i]), storage.bin.push_back(s.bin[i]);
+  storage.groupByBin(bins);
+  return storage;
 }
 
 Eigen::Vector2d searchAxis(const Side& s, int bins, std::vector<double>& scratch) {
   // The coarse passes (10 mm over +-10 cm, then 5 mm over +-1 cm) on every k-th point (k = n / 400:
   // 400 to 800 of them): they only have to land in the basin of the truncated cost, which is about
-  // 2 cm wide (the residuals grow by half the offset until the 1 cm cap). The fine pass likewise on 4000 to 8000, some 200 per 1 cm bin of a tall
-  // object: the median radius of a bin is then known to a tenth of the depth noise, and a window
-  // blind of 60k points costs what an object does.
-  const Side coarse = everyKth(s, bins, 400), fine = everyKth(s, bins, 4000);
+  // 2 cm wide (the residuals grow by half the offset until the 1 cm cap). The fine pass likewise
+  // on 4000 to 8000, some 200 per 1 cm bin of a tall object: the median radius of a bin is then
+  // known to a tenth of the depth noise, and a window blind of 60k points costs what an object does.
+  Side coarse_points, fine_points;
+  const Side& coarse = everyKth(s, bins, 400, coarse_points);
+  const Side& fine = everyKth(s, bins, 4000, fine_points);
   Eigen::Vector2d best = Eigen::Vector2d::Zero();
   for (const auto& [half, step] : {std::pair<double, double>{0.10, 0.01}, {0.01, 0.005}, {0.006, 0.001}}) {
     const Side& pts = step > 0.002 ? coarse : fine;

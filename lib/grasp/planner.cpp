@@ -347,7 +347,8 @@ SegmentedScene readSegments(const fs::path& file) {
     if (o.contains("pixel_box") && !o["pixel_box"].is_null()) {
       const auto box = io::requireKey<std::vector<int>>(o, "pixel_box", file);
       if (box.size() != 4 || box[0] < 0 || box[1] < 0 || box[2] <= 0 || box[3] <= 0)
-        throw io::InputError(file, where + ".pixel_box must be x y width height (width and height > 0)");
+        throw io::InputError(file, where + ".pixel_box must be x y width height (width and height > 0)",
+                             "write it as ccvfh-segment does, or leave it out");
       std::copy(box.begin(), box.end(), obj.pixel_box.begin());
     }
     for (const auto& other : s.objects)
