@@ -67,36 +67,74 @@ const Side& everyKth(const Side& s, int bins, std::size_t about, Side& storage) 
   return storage;
 }
 
+// The lowest cost over a (2 n + 1)^2 grid of `step` around `centre`, ties to the first cell in row
+// order. The cells are visited from the middle out: the axis is near the visible centroid, so the
+// best cost comes early and most of the far cells give up after a few bins.
+Eigen::Vector2d gridMinimum(const Side& pts, int bins, const Eigen::Vector2d& centre, double half, double step,
+                            std::vector<double>& scratch, double& best_cost) {
+  const int n = static_cast<int>(std::round(half / step)), side = 2 * n + 1;
+  std::vector<int> cells(static_cast<std::size_t>(side * side));
+  for (int k = 0; k < side * side; ++k) cells[static_cast<std::size_t>(k)] = k;
+  auto ring = [&](int k) { return std::max(std::abs(k / side - n), std::abs(k % side - n)); };
+  std::stable_sort(cells.begin(), cells.end(), [&](int a, int b) { return ring(a) < ring(b); });
+  Eigen::Vector2d best = centre;
+  best_cost = 1e300;
+  int best_cell = -1;
+  for (int k : cells) {
+    const Eigen::Vector2d c = centre + step * Eigen::Vector2d(k / side - n, k % side - n);
+    const double cost = revolutionCost(pts, bins, c, scratch, nullptr, best_cost);
+    if (cost < best_cost || (cost == best_cost && k < best_cell)) best_cost = cost, best_cell = k, best = c;
+  }
+  return best;
+}
+
+// Steepest descent on a grid of `step` within `half` of `centre`, to the best of the 8 neighbours
+// and, where none is better, of the 24 within two cells: the coarse passes leave the axis in the
+// basin of the truncated cost, where a walk of a few steps visits some 30 cells instead of the
+// window's 169 (43 ms of the chain frame's 126), and the wider ring steps over the small pits that
+// the medians' noise leaves in it (on 150 Table II scenes 2 of 612 axes differ from the exhaustive
+// window's). Neighbours are compared in row order, ties to the first; a cell that gave up is
+// worse than the best so far and is never revisited.
+Eigen::Vector2d descend(const Side& pts, int bins, const Eigen::Vector2d& centre, double half, double step,
+                        std::vector<double>& scratch) {
+  const int n = static_cast<int>(std::round(half / step)), side = 2 * n + 1;
+  std::vector<double> cost(static_cast<std::size_t>(side * side), -1);
+  int at_u = 0, at_v = 0;
+  double best_cost = revolutionCost(pts, bins, centre, scratch);
+  cost[static_cast<std::size_t>(n * side + n)] = best_cost;
+  // The neighbours within `reach` cells of the current one, in row order; true when one is better.
+  auto move = [&](int reach) {
+    int next_u = at_u, next_v = at_v;
+    for (int du = -reach; du <= reach; ++du)
+      for (int dv = -reach; dv <= reach; ++dv) {
+        const int u = at_u + du, v = at_v + dv;
+        if ((du == 0 && dv == 0) || std::abs(u) > n || std::abs(v) > n) continue;
+        double& c = cost[static_cast<std::size_t>((u + n) * side + v + n)];
+        if (c < 0) c = revolutionCost(pts, bins, centre + step * Eigen::Vector2d(u, v), scratch, nullptr, best_cost);
+        if (c < best_cost) best_cost = c, next_u = u, next_v = v;
+      }
+    const bool moved = next_u != at_u || next_v != at_v;
+    at_u = next_u, at_v = next_v;
+    return moved;
+  };
+  while (move(1) || move(2)) {
+  }
+  return centre + step * Eigen::Vector2d(at_u, at_v);
+}
+
 Eigen::Vector2d searchAxis(const Side& s, int bins, std::vector<double>& scratch) {
   // The coarse passes (10 mm over +-10 cm, then 5 mm over +-1 cm) on every k-th point (k = n / 400:
   // 400 to 800 of them): they only have to land in the basin of the truncated cost, which is about
-  // 2 cm wide (the residuals grow by half the offset until the 1 cm cap). The fine pass likewise
+  // 2 cm wide (the residuals grow by half the offset until the 1 cm cap). The fine descent likewise
   // on 4000 to 8000, some 200 per 1 cm bin of a tall object: the median radius of a bin is then
   // known to a tenth of the depth noise, and a window blind of 60k points costs what an object does.
   Side coarse_points, fine_points;
   const Side& coarse = everyKth(s, bins, 400, coarse_points);
   const Side& fine = everyKth(s, bins, 4000, fine_points);
-  Eigen::Vector2d best = Eigen::Vector2d::Zero();
-  for (const auto& [half, step] : {std::pair<double, double>{0.10, 0.01}, {0.01, 0.005}, {0.006, 0.001}}) {
-    const Side& pts = step > 0.002 ? coarse : fine;
-    const Eigen::Vector2d centre = best;
-    // The grid's cells from the middle out: the axis is near the visible centroid, so the best
-    // cost comes early and most of the far cells give up after a few bins. The result is the
-    // lowest cost, ties to the first cell in row order, whatever the visiting order.
-    const int n = static_cast<int>(std::round(half / step)), side = 2 * n + 1;
-    std::vector<int> cells(static_cast<std::size_t>(side * side));
-    for (int k = 0; k < side * side; ++k) cells[static_cast<std::size_t>(k)] = k;
-    auto ring = [&](int k) { return std::max(std::abs(k / side - n), std::abs(k % side - n)); };
-    std::stable_sort(cells.begin(), cells.end(), [&](int a, int b) { return ring(a) < ring(b); });
-    double best_cost = 1e300;
-    int best_cell = -1;
-    for (int k : cells) {
-      const Eigen::Vector2d c = centre + step * Eigen::Vector2d(k / side - n, k % side - n);
-      const double cost = revolutionCost(pts, bins, c, scratch, nullptr, best_cost);
-      if (cost < best_cost || (cost == best_cost && k < best_cell)) best_cost = cost, best_cell = k, best = c;
-    }
-  }
-  return best;
+  double cost = 0;
+  Eigen::Vector2d best = gridMinimum(coarse, bins, Eigen::Vector2d::Zero(), 0.10, 0.01, scratch, cost);
+  best = gridMinimum(coarse, bins, best, 0.01, 0.005, scratch, cost);
+  return descend(fine, bins, best, 0.006, 0.001, scratch);
 }
 
 // Shared-centre circle fit of every height bin, the centre in closed form first (Kasa's algebraic

@@ -83,6 +83,10 @@ void loadScenePoints(SegmentedScene& scene, const std::string& cloud = "");
 struct SceneGeometry {
   std::vector<ObjectExtent> extents;
   std::vector<Eigen::Vector3d> points;
+  // Each point's height above the support plane along `up` (as ObjectExtent::heightOf computes
+  // it), so that the checks of each object drop the table without a pass over the points' coordinates.
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  std::vector<double> heights;
   std::vector<std::vector<Eigen::Vector3d>> solid_samples;
 };
 SceneGeometry sceneGeometry(const SegmentedScene& scene, const RobotModel& robot, int jobs = 0);

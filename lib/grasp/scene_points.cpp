@@ -49,6 +49,7 @@ fs::path sceneCloudPath(const SegmentedScene& scene, const std::string& cloud) {
 void loadScenePoints(SegmentedScene& scene, const std::string& cloud) {
   const fs::path path = sceneCloudPath(scene, cloud);
   io::LoadOptions lo;
+  lo.colour = false;
   if (cloud.empty() && !scene.depth_image.empty()) lo.depth = scene.depth_image;
   if (!scene.camera.is_null()) lo.camera = io::cameraFromJson(scene.camera, scene.segments_file);
   const io::LoadedCloud lc = io::loadCloud(path, lo);
@@ -137,8 +138,15 @@ SceneGeometry sceneGeometry(const SegmentedScene& scene, const RobotModel& robot
         g.solid_samples[k] = g.extents[k].surfaceSamples(0.005);
       },
       nullptr);
+  const double norm = plane_b.head<3>().norm();
+  g.up = plane_b.head<3>() / norm;
+  const double offset = plane_b[3] / norm;
   g.points.reserve(scene.scene_points.size());
-  for (const auto& p : scene.scene_points) g.points.push_back(T * p);
+  g.heights.reserve(scene.scene_points.size());
+  for (const auto& p : scene.scene_points) {
+    g.points.push_back(T * p);
+    g.heights.push_back(g.up.dot(g.points.back()) + offset);
+  }
   return g;
 }
 
@@ -161,8 +169,14 @@ GraspScene graspScene(const SegmentedScene& scene, std::size_t k, const SceneGeo
     if (g.up.dot(p) + g.plane_offset <= options.candidates.table_band) return;
     g.obstacles.push_back(p);
   };
-  for (std::size_t i = 0; i < geometry.points.size(); ++i)
-    if (scene.owner[i] != object.id) add(geometry.points[i]);
+  // The extent's up is the plane's, or its opposite for an object fitted below it; the scene's
+  // heights then serve with their sign (negation is exact), else each point is measured.
+  const double sign = g.up == geometry.up ? 1 : g.up == -geometry.up ? -1 : 0;
+  const double band = options.candidates.table_band;
+  for (std::size_t i = 0; i < geometry.points.size(); ++i) {
+    if (scene.owner[i] == object.id || (sign != 0 && sign * geometry.heights[i] <= band)) continue;
+    add(geometry.points[i]);
+  }
   // The other objects' hidden backs: their fitted solids, sampled. The camera sees a neighbour's
   // front only; the fingers may pass behind it.
   for (std::size_t j = 0; j < scene.objects.size(); ++j)

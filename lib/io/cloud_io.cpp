@@ -229,7 +229,7 @@ LoadedCloud loadCloud(const fs::path& path, const LoadOptions& options) {
     // An explicit depth image makes any colour image the half of a pair, a Washington frame too.
     const WashingtonImageForm form = options.depth.empty() ? washingtonImageForm(path) : WashingtonImageForm::kNone;
     if (form != WashingtonImageForm::kNone) return loadWashingtonImages(path, form, options.camera);
-    return loadRgbdPair(path, options.depth, options.camera);
+    return loadRgbdPair(path, options.depth, options.camera, options.colour);
   }
   return parseCloud(readFileBytes(path, "PCD file"), path.string());
 }

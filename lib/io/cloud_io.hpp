@@ -37,6 +37,9 @@ struct LoadedCloud {
 struct LoadOptions {
   std::filesystem::path depth;  // empty: the Washington rule, <stem>_depth.png beside <stem>.png
   CameraIntrinsics camera;      // default: Kinect v1 as in the Washington datasets
+  // false: the pair's colour image is not decoded (has_color false, every point white), for a
+  // reader that needs the points only; a PNG frame's colour is a third of its reading time.
+  bool colour = true;
 };
 
 // Loads any supported PCD into XYZRGB, or, for a .png/.jpg/.jpeg path, the RGB-D pair it is the

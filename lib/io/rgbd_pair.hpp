@@ -20,8 +20,9 @@ std::filesystem::path depthImagePathFor(const std::filesystem::path& colour);
 // y = (v - cy) z / fy, coloured by the colour image's pixel; depth 0 (no return) is NaN.
 // `depth` empty means depthImagePathFor(colour). Throws InputError (one line) for a colour image
 // without its depth, a depth image that is not 16-bit, images of different sizes, a depth image
-// with no non-zero pixel, or the depth image given as the colour image.
+// with no non-zero pixel, or the depth image given as the colour image. With `read_colour` false
+// the colour image is not decoded (nor its size checked): every point is white, has_color false.
 LoadedCloud loadRgbdPair(const std::filesystem::path& colour, const std::filesystem::path& depth,
-                         const CameraIntrinsics& camera);
+                         const CameraIntrinsics& camera, bool read_colour = true);
 
 }  // namespace ccvfh::io

@@ -99,6 +99,31 @@ TEST(RgbdPair, KnownPixelGivesTheKnownPoint) {
   EXPECT_TRUE(std::isnan((*lc.cloud)[1].z));  // depth 0: no return
 }
 
+TEST(RgbdPair, WithoutColourThePointsAreTheSameAndWhite) {
+  ScratchDir dir;
+  RasterImage d = depthImage(4, 3, 900);
+  d.words[5] = 0;
+  writePng(dir / "f_7.png", rgbImage(4, 3));
+  writePng(dir / "f_7_depth.png", d);
+  LoadOptions geometry{{}, smallCamera()};
+  geometry.colour = false;
+  const LoadedCloud full = loadCloud(dir / "f_7.png", {{}, smallCamera()});
+  const LoadedCloud bare = loadCloud(dir / "f_7.png", geometry);
+  EXPECT_TRUE(full.has_color);
+  EXPECT_FALSE(bare.has_color);
+  ASSERT_EQ(bare.cloud->size(), full.cloud->size());
+  EXPECT_EQ(bare.finite_points, full.finite_points);
+  for (std::size_t i = 0; i < full.cloud->size(); ++i) {
+    const auto &a = (*full.cloud)[i], &b = (*bare.cloud)[i];
+    EXPECT_EQ(std::isnan(a.z), std::isnan(b.z));
+    if (!std::isnan(a.z)) EXPECT_TRUE(a.x == b.x && a.y == b.y && a.z == b.z);
+    EXPECT_TRUE(b.r == 255 && b.g == 255 && b.b == 255);
+  }
+  // The colour image is not read at all: a damaged one does not matter.
+  test::writeText(dir / "f_7.png", "not a png");
+  EXPECT_EQ(loadCloud(dir / "f_7.png", geometry).finite_points, full.finite_points);
+}
+
 TEST(RgbdPair, DefaultCameraIsTheWashingtonKinect) {
   ScratchDir dir;
   RasterImage d = depthImage(640, 480, 0);
