@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <exception>
+#include <future>
 #include <limits>
 #include <string>
 
@@ -35,7 +37,8 @@ fs::path depthImagePathFor(const fs::path& colour) {
   return colour.parent_path() / (colour.stem().string() + "_depth.png");
 }
 
-LoadedCloud loadRgbdPair(const fs::path& colour, const fs::path& depth_given, const CameraIntrinsics& camera) {
+LoadedCloud loadRgbdPair(const fs::path& colour, const fs::path& depth_given, const CameraIntrinsics& camera,
+                         bool read_colour) {
   if (depth_given.empty() && endsWith(colour.stem().string(), "_depth"))
     throw InputError(colour, "is the depth half of an RGB-D pair", "pass the colour image; its depth is found beside it");
   const fs::path depth = depth_given.empty() ? depthImagePathFor(colour) : depth_given;
@@ -43,8 +46,24 @@ LoadedCloud loadRgbdPair(const fs::path& colour, const fs::path& depth_given, co
   if (fs::exists(colour, ec) && !fs::exists(depth, ec))
     throw InputError(colour, "has no depth image " + depth.filename().string() + " beside it",
                      "an RGB-D pair needs <stem>_depth.png beside <stem>.png, or give the depth image explicitly");
-  const RasterImage rgb = lowerExtension(colour) == ".png" ? readPng(colour, PngTarget::kRgb8) : readJpeg(colour);
-  const RasterImage d = readPng(depth, PngTarget::kDepth16);
+  // The two images are decoded at once, the colour on a thread of its own: each is about half of
+  // reading a frame, most of it inflating. A damaged colour image is reported first, as when they
+  // were read in turn.
+  std::future<RasterImage> colour_job;
+  if (read_colour)
+    colour_job = std::async(std::launch::async, [&colour] {
+      return lowerExtension(colour) == ".png" ? readPng(colour, PngTarget::kRgb8) : readJpeg(colour);
+    });
+  RasterImage d, rgb;
+  std::exception_ptr depth_error;
+  try {
+    d = readPng(depth, PngTarget::kDepth16);
+  } catch (...) {
+    depth_error = std::current_exception();
+  }
+  if (read_colour) rgb = colour_job.get();
+  if (depth_error) std::rethrow_exception(depth_error);
+  if (!read_colour) rgb.width = d.width, rgb.height = d.height, rgb.bytes.assign(std::size_t{d.width} * d.height * 3, 255);
   if (rgb.width != d.width || rgb.height != d.height)
     throw InputError(depth, "is " + std::to_string(d.width) + "x" + std::to_string(d.height) + " but its colour image " +
                                 colour.filename().string() + " is " + std::to_string(rgb.width) + "x" + std::to_string(rgb.height),
@@ -57,7 +76,7 @@ LoadedCloud loadRgbdPair(const fs::path& colour, const fs::path& depth_given, co
   LoadedCloud out;
   out.format = "rgbd-pair";
   out.frame_conversion = "depth image -> optical (pinhole)";
-  out.has_color = true;
+  out.has_color = read_colour;
   out.depth_image = depth;
   out.camera = camera;
   out.cloud.reset(new Cloud);
