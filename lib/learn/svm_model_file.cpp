@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
-#include <iterator>
 #include <opencv2/core.hpp>
 
 #include "io/atomic_file.hpp"
@@ -176,10 +175,15 @@ void checkSvmNode(const cv::FileNode& svm, const fs::path& path) {
 }
 
 std::string readModelText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
+  // One read of the whole file: byte by byte (istreambuf_iterator), reading and the control-byte
+  // scan below took 5 % of ccvfh-eval classify's CPU on a 1.1 MB scenes model (perf samples).
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw io::InputError(path, "cannot be read", "check the path and its permissions");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw io::InputError(path, "cannot be read", "check the path and its permissions");
+  const std::streamoff size = in.tellg();
+  std::string text(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
+  in.seekg(0);
+  if (size < 0 || !in.read(text.data(), size))
+    throw io::InputError(path, "cannot be read", "check the path and its permissions");
   return text;
 }
 
@@ -190,10 +194,16 @@ std::string readModelText(const fs::path& path) {
 // checksum was forged by hand.
 void checkChecksum(const std::string& text, const fs::path& path) {
   const std::string redo = "the model file is damaged or was edited; re-train it with ccvfh-train";
-  for (const char ch : text) {
+  // A branch-free pass first (the compiler vectorises it); the byte is looked for only when there is one.
+  auto control = [](char ch) {
     const auto c = static_cast<unsigned char>(ch);
-    if (c < 0x20 && c != '\n' && c != '\r' && c != '\t')
-      throw io::InputError(path, "is not a text file (control byte " + std::to_string(c) + ")", redo);
+    return c < 0x20 && c != '\n' && c != '\r' && c != '\t';
+  };
+  bool any = false;
+  for (const char ch : text) any |= control(ch);
+  if (any) {
+    const auto c = static_cast<unsigned char>(*std::find_if(text.begin(), text.end(), control));
+    throw io::InputError(path, "is not a text file (control byte " + std::to_string(c) + ")", redo);
   }
   const std::size_t key = text.rfind(kChecksumKey);
   const std::size_t value = key == std::string::npos ? key : text.find(kChecksumPrefix, key);
