@@ -4,7 +4,8 @@
 # median wall time and the ratio. Then 150 Table II scenes segmented by one ccvfh-segment call, and
 # the whole chain on one real Washington table_1 frame: segment, describe, classify and grasp (four
 # processes) against the chain a PCL user writes (bench/process/pcl_user_chain.cpp: the tutorial
-# segmentation, stock CVFH per cluster, the same SVM), both with models trained on frames 33-62.
+# segmentation, stock CVFH per cluster, the same SVM), both with models trained on frames 33-62,
+# and each of the chain's four processes alone.
 #   bench/process.sh [BUILD_DIR] [RUNS]
 # Needs ../shared/data/real (a mOSD frame and the Washington banana). BASELINE_BATCH=1 also runs the
 # tutorial program once over the 150 scenes (about two and a half minutes).
@@ -107,3 +108,17 @@ a=$(median_ms "$runs" ours_chain); b=$(median_ms "$runs" pcl_chain)
 row "whole chain, one table_1 frame (4 processes)" "$a" "$b" "$(ratio "$a" "$b")x"
 a=$(median_ms "$runs" ours_chain); b=$(median_ms 3 pcl_chain_full)
 row "  the same, PCL chain at full resolution" "$a" "$b" "$(ratio "$a" "$b")x"
+# Each of the chain's four processes alone, on the outputs of one chain run (where its time goes).
+steps=$work/chain.warm
+step_segment() { "$bin/ccvfh-segment" -q "$chain_frame" --output "$work/step-seg.$1"; }
+step_describe() {
+  "$bin/ccvfh-describe" -q "$steps/seg" --descriptor color-cvfh --max-extent 0.5 --jobs 2 --output "$work/step-f.$1.csv"
+}
+step_classify() {
+  "$bin/ccvfh-eval" -q classify --model "$work/models/color-cvfh/model.yml" "$steps/f.csv" --output "$work/step-eval.$1"
+}
+step_grasp() {
+  "$bin/ccvfh-grasp" -q --segments "$steps/seg/segments.json" --predictions "$steps/eval/predictions.csv" \
+    --robot "$work/robot.json" --output "$work/step-plan.$1.json"
+}
+for step in segment describe classify grasp; do row "  chain step: $step" "$(median_ms "$runs" "step_$step")" - -; done
