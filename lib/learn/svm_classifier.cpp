@@ -121,11 +121,12 @@ std::vector<Prediction> SvmClassifier::predict(const io::FeatureTable& t, double
   const cv::Mat x = toMat(scaled, t.rows(), dimension);
   std::vector<float> for_novelty;
   if (!novelty.empty()) novelty.scaling.apply(t.values.data(), t.rows(), for_novelty);
-  cv::Mat result;
-  svm->predict(x, result);
   const int k = static_cast<int>(classes.size());
   for (std::size_t r = 0; r < t.rows(); ++r) {
-    out[r].predicted = static_cast<int>(std::lround(result.at<float>(static_cast<int>(r))));
+    // One row at a time: OpenCV runs a batch through cv::parallel_for_, whose first call starts
+    // TBB's thread pool, a few milliseconds of a classify that has a dozen rows. A row's class
+    // does not depend on the others'.
+    out[r].predicted = static_cast<int>(std::lround(svm->predict(x.row(static_cast<int>(r)))));
     if (out[r].predicted < 0 || out[r].predicted >= k) throw std::runtime_error("SVM predicted an unknown class index");
     const float* row = x.ptr<float>(static_cast<int>(r));
     const auto votes = oneAgainstOneVotes(*svm, row, k);
