@@ -38,7 +38,11 @@ nlohmann::json fileIdentity(const fs::path& path) {
     h = io::fnv1a64(buf.data(), n, h);
     size += n;
   }
-  return {{"path", path.string()}, {"size", size}, {"fnv1a64", io::hex64(h)}};
+  return fileIdentity(path, size, h);
+}
+
+nlohmann::json fileIdentity(const fs::path& path, std::uintmax_t size, std::uint64_t fnv1a64) {
+  return {{"path", path.string()}, {"size", size}, {"fnv1a64", io::hex64(fnv1a64)}};
 }
 
 std::optional<ClassificationMetrics> scoreReport(const ClassifyReport& r) {

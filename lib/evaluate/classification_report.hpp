@@ -16,6 +16,8 @@ namespace ccvfh::evaluate {
 // Which file an output was computed from: path, size and the 64-bit FNV-1a hash of the content
 // (io/content_hash.hpp).
 nlohmann::json fileIdentity(const std::filesystem::path& path);
+// The same from a size and hash already known (learn::SvmClassifier::file_fnv1a64).
+nlohmann::json fileIdentity(const std::filesystem::path& path, std::uintmax_t size, std::uint64_t fnv1a64);
 
 struct PredictionRow {
   std::string id, label, predicted;

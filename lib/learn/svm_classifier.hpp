@@ -62,6 +62,10 @@ struct SvmClassifier {
   NoveltyModel novelty;
   double reject_below = 0;  // the default of predict(); TrainOptions::reject_below
   cv::Ptr<cv::ml::SVM> svm;
+  // Set by loadClassifier: the file's size and the FNV-1a of its bytes (io/content_hash.hpp), found
+  // with its checksum, so that a report names the model without reading and hashing it again.
+  std::uintmax_t file_size = 0;
+  std::uint64_t file_fnv1a64 = 0;
 
   // Throws io::InputError naming `file` unless `t` has this model's descriptor, dimension and
   // parameters: a model never predicts on features it was not trained for.

@@ -192,7 +192,8 @@ std::string readModelText(const fs::path& path) {
 // A model is a file ccvfh-train wrote, so any damage shows as a checksum mismatch, and the
 // damaged text never reaches OpenCV's parser. The node checks below remain for files whose
 // checksum was forged by hand.
-void checkChecksum(const std::string& text, const fs::path& path) {
+// Returns the FNV-1a of the whole text, which shares all but its last few bytes with the checksum's.
+std::uint64_t checkChecksum(const std::string& text, const fs::path& path) {
   const std::string redo = "the model file is damaged or was edited; re-train it with ccvfh-train";
   // A branch-free pass first (the compiler vectorises it); the byte is looked for only when there is one.
   auto control = [](char ch) {
@@ -212,11 +213,12 @@ void checkChecksum(const std::string& text, const fs::path& path) {
     throw io::InputError(path, "has no ccvfh/" + kChecksumKey + " (not written by this ccvfh-train, or damaged)", redo);
   // The hash of the text with the stored digits read as the placeholder, in three pieces.
   const std::size_t digits = value + kChecksumPrefix.size(), after = digits + kChecksumPlaceholder.size();
-  std::uint64_t h = io::fnv1a64(text.data(), digits);
-  h = io::fnv1a64(kChecksumPlaceholder.data(), kChecksumPlaceholder.size(), h);
+  const std::uint64_t prefix = io::fnv1a64(text.data(), digits);
+  std::uint64_t h = io::fnv1a64(kChecksumPlaceholder.data(), kChecksumPlaceholder.size(), prefix);
   h = io::fnv1a64(text.data() + after, text.size() - after, h);
   if (text.compare(digits, kChecksumPlaceholder.size(), io::hex64(h)) != 0)
     throw io::InputError(path, "does not match its checksum (ccvfh/" + kChecksumKey + ")", redo);
+  return io::fnv1a64(text.data() + digits, text.size() - digits, prefix);
 }
 
 SvmClassifier readClassifierFile(const fs::path& path) {
@@ -224,7 +226,7 @@ SvmClassifier readClassifierFile(const fs::path& path) {
   if (!fs::exists(path, ec)) throw io::InputError(path, "does not exist", "train one with ccvfh-train");
   if (!fs::is_regular_file(path, ec)) throw io::InputError(path, "is not a file", "give the model file, not a folder");
   const std::string text = readModelText(path);
-  checkChecksum(text, path);
+  const std::uint64_t file_hash = checkChecksum(text, path);
   cv::FileStorage f;
   // OpenCV's parser throws cv::Exception on most damage, but std::length_error / bad_alloc on some
   // (found by fuzz/model_fuzz.cpp: a mangled string length), so everything is caught here.
@@ -303,6 +305,8 @@ SvmClassifier readClassifierFile(const fs::path& path) {
       m.class_counts.size() != m.classes.size())
     throw io::InputError(path, "is inconsistent (SVM, classes and scaling disagree on the dimension or class count)",
                          "re-train the model with ccvfh-train");
+  m.file_size = text.size();
+  m.file_fnv1a64 = file_hash;
   return m;
 }
 

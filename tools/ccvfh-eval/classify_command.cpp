@@ -33,7 +33,8 @@ int runClassify(const ClassifyArgs& a) {
   r.descriptor = model.descriptor;
   r.dimension = model.dimension;
   r.model_classes = model.classes;
-  r.inputs = {{"model", evaluate::fileIdentity(a.model)}, {"features", evaluate::fileIdentity(a.features)}};
+  r.inputs = {{"model", evaluate::fileIdentity(a.model, model.file_size, model.file_fnv1a64)},
+              {"features", evaluate::fileIdentity(a.features)}};
   const auto& chosen = model.cross_validation.grid.at(model.cross_validation.chosen);
   r.model_summary = {{"kernel", learn::kernelName(model.kernel)}, {"C", model.c}, {"gamma", model.gamma},
                      {"cross_validation_score", chosen.mean_score}, {"reject_below", threshold}};
