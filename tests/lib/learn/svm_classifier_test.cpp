@@ -79,6 +79,10 @@ TEST(SvmClassifier, SavedModelKeepsScalingAndPredictsTheSame) {
     EXPECT_EQ(r.cross_validation.chosen, m.cross_validation.chosen);
     EXPECT_EQ(r.c, m.c);
     EXPECT_EQ(r.gamma, m.gamma);
+    // The file's identity, found with its checksum, is that of the file's bytes.
+    const std::string bytes = test::readText(dir / name);
+    EXPECT_EQ(r.file_size, bytes.size()) << name;
+    EXPECT_EQ(r.file_fnv1a64, io::fnv1a64(bytes.data(), bytes.size())) << name;
     const auto a = m.predict(test), b = r.predict(test);
     for (std::size_t i = 0; i < test.rows(); ++i) {
       EXPECT_EQ(a[i].predicted, b[i].predicted);
