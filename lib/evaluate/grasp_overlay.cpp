@@ -1,4 +1,5 @@
-#include "evaluate/grasp_overlay.hpp"
+// drawGrasps (grasp_overlay.hpp), built into the drawing module (draw_module.hpp).
+#include "evaluate/draw_module.hpp"
 
 #include <vector>
 
@@ -9,8 +10,8 @@
 
 namespace ccvfh::evaluate {
 
-int drawGrasps(cv::Mat& bgr, const nlohmann::json& plan, const std::string& plan_name, const std::string& input_path,
-               const io::CameraIntrinsics& camera) {
+int renderGrasps(cv::Mat& bgr, const nlohmann::json& plan, const std::string& plan_name, const std::string& input_path,
+                 const io::CameraIntrinsics& camera) {
   const grasp::RobotModel robot = grasp::parseRobot(plan.at("robot"), plan_name);
   const Eigen::Isometry3d base_to_camera = robot.camera_to_base.inverse();
   auto pixel = [&](const Eigen::Vector3d& p) {

@@ -2,6 +2,7 @@ ccvfh_stage_library(ccvfh_segment
   SOURCES segment_options.cpp segmentation.cpp plane_fit.cpp pixel_grid.cpp pixel_normals.cpp region_growing.cpp standing_parts.cpp part_colour.cpp occlusion_merge.cpp
           footprint_polygon.cpp captured_object.cpp capture_set.cpp
           support_surface.cpp organized_segmentation.cpp segments_file.cpp stock_pcl_module.cpp overlay_module.cpp
+          segmentation_labels.cpp
   DEPENDS ccvfh_io ccvfh_pcl ccvfh_opencv)
 target_sources(ccvfh_segment PRIVATE scene_batch.cpp)
 target_sources(ccvfh_segment PRIVATE overlay.cpp)

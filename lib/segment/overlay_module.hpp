@@ -2,8 +2,8 @@
 // ccvfh-segment --overlay draws with OpenCV (overlay.cpp), which maps libopencv_core and 14 more
 // libraries at every start: most of the start-up of a tool that otherwise needs none of them. The
 // drawing is therefore also built as the module libccvfh_segment_overlay.so, loaded when a scene
-// first asks for an overlay (io/optional_module.hpp). ccvfh-eval, which draws with OpenCV anyway,
-// calls overlay.hpp directly.
+// first asks for an overlay (io/optional_module.hpp). ccvfh-eval draws it through its own drawing
+// module (evaluate/draw_module.hpp).
 #include <cstddef>
 #include <filesystem>
 #include <string>

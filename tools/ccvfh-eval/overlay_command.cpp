@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "eval_commands.hpp"
+#include "evaluate/draw_module.hpp"
 #include "evaluate/grasp_overlay.hpp"
 #include "io/bgr_raster.hpp"
 #include "io/png_codec.hpp"
@@ -50,7 +51,7 @@ EvalCommand addOverlayCommand(CLI::App& parent) {
       captions[k] = it == predicted.end() ? "?" : it->second;
       greyed[k] = captions[k] == io::kUnknownLabel;  // no known object: drawn in grey
     }
-    cv::Mat image = segment::renderOverlay(*loaded.cloud, seg, captions, greyed);
+    cv::Mat image = evaluate::drawSegmentOverlay(*loaded.cloud, seg, captions, greyed);
     if (!a->plan.empty())
       spdlog::info("{}: {} grasps drawn", a->plan,
                    evaluate::drawGrasps(image, io::readJsonFile(a->plan), a->plan, scene, loaded.camera));

@@ -56,6 +56,10 @@ TEST_P(LinkedLibraries, NoGdalAndNoMoreLibrariesThanTheBound) {
   if (b.tool == std::string("ccvfh-segment") || b.tool == std::string("ccvfh-describe")) {
     EXPECT_EQ(ldd.find("libopencv_"), std::string::npos) << b.tool << " links OpenCV\n" << ldd;
   }
+  // ccvfh-eval's drawing is a module too (evaluate/draw_module.hpp): classify needs core and ml only.
+  if (b.tool == std::string("ccvfh-eval")) {
+    EXPECT_EQ(ldd.find("libopencv_imgproc"), std::string::npos) << b.tool << " links OpenCV imgproc\n" << ldd;
+  }
   EXPECT_LE(lines(ldd), b.max_libraries) << b.tool << "\n" << ldd;
 }
 

@@ -1,4 +1,4 @@
-// The stock-PCL methods, the .mat reader, the overlay drawing and the descriptor plot are modules loaded on first use
+// The stock-PCL methods, the .mat reader, the overlay drawing, the descriptor plot and ccvfh-eval's drawing are modules loaded on first use
 // (lib/io/optional_module.hpp), so that the tools start without PCL and HDF5. The default methods must not need them, and a module that cannot be
 // loaded is one line and exit 2, with nothing written.
 #include <algorithm>
@@ -110,6 +110,25 @@ TEST_F(WithoutModules, APlotIsOneLineAndExit2AndWritesNothing) {
   const auto with = runTool("ccvfh-describe", args);
   ASSERT_EQ(with.exit_code, 0) << with.err;
   EXPECT_GT(std::filesystem::file_size(dir_ / "plot.png"), 1000u);
+}
+
+// `ccvfh-eval overlay` draws through the evaluate drawing module (evaluate/draw_module.hpp), as
+// does classify's confusion matrix: without it, one line and no PNG; with it, the PNG.
+TEST_F(WithoutModules, AnEvalOverlayIsOneLineAndExit2AndWritesNothing) {
+  ASSERT_EQ(runTool("ccvfh-segment", path("scene.pcd") + " -q --output " + path("segments")).exit_code, 0);
+  test::writeText(dir_ / "predictions.csv", "id,label,predicted,score\nother.pcd#1,,cup,1\n");
+  const std::string args = "overlay " + path("segments") + " -q --predictions " + path("predictions.csv") +
+                           " --output " + path("overlay.png");
+  const auto without = runTool("ccvfh-eval", args);
+  EXPECT_EQ(without.exit_code, 2) << without.err;
+  EXPECT_NE(without.err.find("libccvfh_evaluate_draw.so"), std::string::npos) << without.err;
+  EXPECT_EQ(std::count(without.err.begin(), without.err.end(), '\n'), 1) << without.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "overlay.png"));
+
+  ::setenv("CCVFH_MODULE_DIR", CCVFH_TOOL_DIR, 1);
+  const auto with = runTool("ccvfh-eval", args);
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  EXPECT_GT(std::filesystem::file_size(dir_ / "overlay.png"), 1000u);
 }
 
 TEST(OptionalModules, AreFoundBesideTheTools) {
