@@ -27,6 +27,19 @@ class WithoutModules : public ::testing::Test {
     io::saveCloud(dir_ / "scene.pcd", *test::defaultScene().cloud);
   }
   std::string path(const std::string& name) const { return shellQuote((dir_ / name).string()); }
+  // `tool args` without the modules: exit 2, one line naming `module`, no `output`; then with
+  // them: exit 0 and `output` written.
+  void expectNeedsModule(const char* tool, const std::string& args, const char* module, const char* output) {
+    const auto without = runTool(tool, args);
+    EXPECT_EQ(without.exit_code, 2) << without.err;
+    EXPECT_NE(without.err.find(module), std::string::npos) << without.err;
+    EXPECT_EQ(std::count(without.err.begin(), without.err.end(), '\n'), 1) << without.err;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / output));
+    ::setenv("CCVFH_MODULE_DIR", CCVFH_TOOL_DIR, 1);
+    const auto with = runTool(tool, args);
+    ASSERT_EQ(with.exit_code, 0) << with.err;
+    EXPECT_GT(std::filesystem::file_size(dir_ / output), 1000u);
+  }
   ScratchDir dir_;
 };
 
@@ -99,17 +112,8 @@ TEST_F(WithoutModules, AnOverlayIsOneLineAndExit2AndWritesNothing) {
 // line and no PNG; with it, the PNG.
 TEST_F(WithoutModules, APlotIsOneLineAndExit2AndWritesNothing) {
   ASSERT_EQ(runTool("ccvfh-segment", path("scene.pcd") + " -q --output " + path("segments")).exit_code, 0);
-  const std::string args = "plot " + path("segments/object_001.pcd") + " -q --output " + path("plot.png");
-  const auto without = runTool("ccvfh-describe", args);
-  EXPECT_EQ(without.exit_code, 2) << without.err;
-  EXPECT_NE(without.err.find("libccvfh_describe_plot.so"), std::string::npos) << without.err;
-  EXPECT_EQ(std::count(without.err.begin(), without.err.end(), '\n'), 1) << without.err;
-  EXPECT_FALSE(std::filesystem::exists(dir_ / "plot.png"));
-
-  ::setenv("CCVFH_MODULE_DIR", CCVFH_TOOL_DIR, 1);
-  const auto with = runTool("ccvfh-describe", args);
-  ASSERT_EQ(with.exit_code, 0) << with.err;
-  EXPECT_GT(std::filesystem::file_size(dir_ / "plot.png"), 1000u);
+  expectNeedsModule("ccvfh-describe", "plot " + path("segments/object_001.pcd") + " -q --output " + path("plot.png"),
+                    "libccvfh_describe_plot.so", "plot.png");
 }
 
 // `ccvfh-eval overlay` draws through the evaluate drawing module (evaluate/draw_module.hpp), as
@@ -117,18 +121,10 @@ TEST_F(WithoutModules, APlotIsOneLineAndExit2AndWritesNothing) {
 TEST_F(WithoutModules, AnEvalOverlayIsOneLineAndExit2AndWritesNothing) {
   ASSERT_EQ(runTool("ccvfh-segment", path("scene.pcd") + " -q --output " + path("segments")).exit_code, 0);
   test::writeText(dir_ / "predictions.csv", "id,label,predicted,score\nother.pcd#1,,cup,1\n");
-  const std::string args = "overlay " + path("segments") + " -q --predictions " + path("predictions.csv") +
-                           " --output " + path("overlay.png");
-  const auto without = runTool("ccvfh-eval", args);
-  EXPECT_EQ(without.exit_code, 2) << without.err;
-  EXPECT_NE(without.err.find("libccvfh_evaluate_draw.so"), std::string::npos) << without.err;
-  EXPECT_EQ(std::count(without.err.begin(), without.err.end(), '\n'), 1) << without.err;
-  EXPECT_FALSE(std::filesystem::exists(dir_ / "overlay.png"));
-
-  ::setenv("CCVFH_MODULE_DIR", CCVFH_TOOL_DIR, 1);
-  const auto with = runTool("ccvfh-eval", args);
-  ASSERT_EQ(with.exit_code, 0) << with.err;
-  EXPECT_GT(std::filesystem::file_size(dir_ / "overlay.png"), 1000u);
+  expectNeedsModule("ccvfh-eval",
+                    "overlay " + path("segments") + " -q --predictions " + path("predictions.csv") + " --output " +
+                        path("overlay.png"),
+                    "libccvfh_evaluate_draw.so", "overlay.png");
 }
 
 TEST(OptionalModules, AreFoundBesideTheTools) {
