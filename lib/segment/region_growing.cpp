@@ -10,6 +10,19 @@
 
 namespace ccvfh::segment {
 
+bool pixelsOfTwoMaterials(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b) {
+  // Step 5's bound on one material's chromaticity (part_colour.hpp), here pixel to pixel; below
+  // kMinBrightness (r + g + b) a pixel's chromaticity is as noisy as that bound (a few levels of
+  // sensor noise over r + g + b), as in the shade of a crease, and says nothing.
+  constexpr float kTwoMaterials = 0.05f;
+  constexpr int kMinBrightness = 90;
+  const int sa = a.r + a.g + a.b, sb = b.r + b.g + b.b;
+  if (sa < kMinBrightness || sb < kMinBrightness) return false;
+  const float dr = static_cast<float>(a.r) / sa - static_cast<float>(b.r) / sb;
+  const float dg = static_cast<float>(a.g) / sa - static_cast<float>(b.g) / sb;
+  return dr * dr + dg * dg >= kTwoMaterials * kTwoMaterials;
+}
+
 float linkTolerance(const LinkOptions& opt, float z) {
   // 6 sigma of the axial noise: two samples of one surface differ by up to ~2 x 3 sigma.
   return std::max(opt.cluster_tolerance, 6.0f * io::kinectAxialSigma(z));
@@ -27,7 +40,11 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     const Eigen::Vector3f& nb = ni.at(ub, vb);
     const int a = va * w + ua, b = vb * w + ub;
     if (na.dot(nb) >= opt.concave_cos) return false;
-    if (std::max(na.dot(opt.support_normal), nb.dot(opt.support_normal)) < kFacesUpCos) return false;
+    // Where neither side faces up (two objects side by side in contact, or the faces of one object),
+    // the crease is cut only between two materials (pixelsOfTwoMaterials).
+    if (std::max(na.dot(opt.support_normal), nb.dot(opt.support_normal)) < kFacesUpCos &&
+        !pixelsOfTwoMaterials(cloud[a], cloud[b]))
+      return false;
     const Eigen::Vector3f d = cloud[a].getVector3fMap() - cloud[b].getVector3fMap();
     // Convexity test of Stein et al., "Object Partitioning using Local Convexity" (CVPR 2014):
     // with normals towards the viewer, (n_a - n_b) . (x_a - x_b) > 0 for a convex edge.

@@ -1,6 +1,6 @@
 #pragma once
 // Region growing on the pixel grid: the parts that neighbouring pixels link into, a link being cut
-// at a depth jump or at a concave crease with an up-facing side.
+// at a depth jump or at a concave crease with an up-facing side, or between two materials.
 #include <utility>
 #include <vector>
 
@@ -20,11 +20,17 @@ struct LinkOptions {
   // depth in places, and 4-neighbour links alone then cut one object in two along the hole.
   // Washington Scenes frames 1-62: 3 more soda cans found; mOSD learn: one more object.
   int max_hole = 10;
-  // Only creases where one side faces up (within 15 degrees of the support normal) are cut: an
-  // object rests on another's upward face, while a concave dent in one object (a bottle's grip)
-  // runs between side faces. Zero: no support plane known, no crease is cut.
+  // Creases where one side faces up (within 15 degrees of the support normal) are cut: an object
+  // rests on another's upward face. A crease between side faces is cut only between two
+  // materials (pixelsOfTwoMaterials): a concave dent in one object (a bottle's grip) runs between
+  // side faces of one colour, two objects side by side in contact seldom are of one colour.
+  // Zero: no support plane known, no crease is cut.
   Eigen::Vector3f support_normal = Eigen::Vector3f::Zero();
 };
+
+// Whether two pixels' chromaticities (r, g over r + g + b) differ by 0.05 or more, step 5's bound
+// on one material (docs/segment.md), both being bright enough (r + g + b >= 90) to tell.
+bool pixelsOfTwoMaterials(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b);
 
 // Largest distance two neighbouring pixels may be apart and still be one surface, at depth z.
 float linkTolerance(const LinkOptions& opt, float z);

@@ -1,0 +1,77 @@
+// The links of step 4 (region_growing.hpp) at a concave crease between two side faces: cut between
+// two materials, kept within one, kept where the pixels are too dark to tell. A hand-made inside
+// corner (two upright faces meeting at 90 degrees, the corner farthest from the camera), its normals
+// given, so the answer is known.
+#include <cmath>
+#include <cstdint>
+
+#include <gtest/gtest.h>
+
+#include "hand_made_frame.hpp"
+#include "segment/region_growing.hpp"
+
+namespace ccvfh::segment {
+namespace {
+
+struct Colour {
+  std::uint8_t r, g, b;
+};
+
+// Whether the two faces, away from the corner (the links within the normals' offset of it are
+// crease links too, so the pixels next to the corner come out as thin strips of their own), are
+// one part.
+bool cornerJoined(Colour left, Colour right) {
+  constexpr int kCols = 40, kRows = 10;
+  auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 0);
+  std::vector<char> keep(static_cast<std::size_t>(kCols) * kRows, 1);
+  for (int v = 0; v < kRows; ++v)
+    for (int u = 0; u < kCols; ++u) {
+      auto& p = s.cloud[static_cast<std::size_t>(v) * kCols + u];
+      const bool on_left = u < kCols / 2;
+      p.x = 0.002f * static_cast<float>(u - kCols / 2);
+      p.y = 0.002f * static_cast<float>(v - kRows / 2);
+      p.z = 1.04f - std::abs(p.x);
+      const Colour c = on_left ? left : right;
+      p.r = c.r, p.g = c.g, p.b = c.b;
+      s.normals.normal.emplace_back(on_left ? 0.7071f : -0.7071f, 0.0f, -0.7071f);
+      s.normals.valid_.push_back(1);
+    }
+  LinkOptions lo;
+  lo.concave_cos = std::cos(20.0f * static_cast<float>(M_PI) / 180.0f);
+  lo.support_normal = Eigen::Vector3f(0, -1, 0);  // both faces upright: neither faces up
+  int left_part = -1, right_part = -1, k = 0;
+  for (const auto& part : connectedParts(s.cloud, keep, s.normals, lo)) {
+    for (int i : part) {
+      if (i == 5 * kCols + 5) left_part = k;
+      if (i == 5 * kCols + kCols - 6) right_part = k;
+    }
+    ++k;
+  }
+  EXPECT_GE(left_part, 0);
+  return left_part == right_part;
+}
+
+TEST(RegionGrowing, AnUprightCreaseIsCutBetweenTwoMaterials) {
+  EXPECT_FALSE(cornerJoined({200, 40, 40}, {40, 60, 200}));
+}
+
+TEST(RegionGrowing, AnUprightCreaseWithinOneMaterialIsNotCut) {
+  EXPECT_TRUE(cornerJoined({200, 40, 40}, {200, 40, 40}));
+  EXPECT_TRUE(cornerJoined({200, 40, 40}, {190, 45, 42}));  // 0.03 apart in chromaticity
+}
+
+TEST(RegionGrowing, PixelsTooDarkToTellDoNotCut) {
+  EXPECT_TRUE(cornerJoined({40, 8, 8}, {8, 12, 40}));  // r + g + b 56 and 60
+}
+
+TEST(RegionGrowing, TwoMaterialsByChromaticity) {
+  pcl::PointXYZRGB a, b;
+  a.r = 200, a.g = 40, a.b = 40;
+  b.r = 100, b.g = 20, b.b = 20;  // the same colour in shade: one material
+  EXPECT_FALSE(pixelsOfTwoMaterials(a, b));
+  b.r = 40, b.g = 60, b.b = 200;
+  EXPECT_TRUE(pixelsOfTwoMaterials(a, b));
+}
+
+}  // namespace
+}  // namespace ccvfh::segment
