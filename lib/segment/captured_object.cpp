@@ -154,6 +154,7 @@ CapturePick pickCapturedObject(const io::Cloud& cloud, const Segmentation& seg, 
     lo.cluster_tolerance = opt.cluster_tolerance;
     lo.concave_cos = std::cos(opt.concave_angle_deg * static_cast<float>(M_PI) / 180.0f);
     lo.offset = opt.normal_window;
+    lo.min_part = static_cast<std::size_t>(opt.min_cluster_size);
     lo.support_normal = carrier->head<3>();
     for (const auto& part : connectedParts(cloud, carried, normals, lo))
       if (part.size() >= static_cast<std::size_t>(opt.min_cluster_size))

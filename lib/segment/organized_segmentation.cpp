@@ -41,6 +41,7 @@ Segmentation segmentOnSupport(const io::Cloud& cloud, const SegmentOptions& opt,
   lo.cluster_tolerance = opt.cluster_tolerance;
   lo.concave_cos = std::cos(opt.concave_angle_deg * static_cast<float>(M_PI) / 180.0f);
   lo.offset = opt.normal_window;
+  lo.min_part = static_cast<std::size_t>(opt.min_cluster_size);
   if (seg.support) lo.support_normal = seg.support->coefficients.head<3>();
   std::vector<std::pair<int, int>> creases;
   std::vector<std::vector<int>> parts = connectedParts(cloud, keep, normals, lo, &creases);

@@ -2,25 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "io/finite_point.hpp"
 #include "io/kinect_noise.hpp"
+#include "segment/part_colour.hpp"
 #include "segment/part_union.hpp"
 #include "segment/pixel_mask.hpp"
 
 namespace ccvfh::segment {
 
 bool pixelsOfTwoMaterials(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b) {
-  // Step 5's bound on one material's chromaticity (part_colour.hpp), here pixel to pixel; below
-  // kMinBrightness (r + g + b) a pixel's chromaticity is as noisy as that bound (a few levels of
-  // sensor noise over r + g + b), as in the shade of a crease, and says nothing.
-  constexpr float kTwoMaterials = 0.05f;
+  // Step 5's bound on one material (part_colour.hpp), here pixel to pixel; below kMinBrightness
+  // (r + g + b) a pixel's chromaticity is as noisy as that bound (a few levels of sensor noise over
+  // r + g + b), as in the shade of a crease, and says nothing.
   constexpr int kMinBrightness = 90;
   const int sa = a.r + a.g + a.b, sb = b.r + b.g + b.b;
   if (sa < kMinBrightness || sb < kMinBrightness) return false;
   const float dr = static_cast<float>(a.r) / sa - static_cast<float>(b.r) / sb;
   const float dg = static_cast<float>(a.g) / sa - static_cast<float>(b.g) / sb;
-  return dr * dr + dg * dg >= kTwoMaterials * kTwoMaterials;
+  return dr * dr + dg * dg >= kOneMaterialChroma * kOneMaterialChroma;
 }
 
 float linkTolerance(const LinkOptions& opt, float z) {
@@ -34,21 +35,29 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
   const int w = ni.width, h = ni.height;
   const float kFacesUpCos = std::cos(15.0f * static_cast<float>(M_PI) / 180.0f);
   UnionFind uf(cloud.size());
-  auto concave = [&](int ua, int va, int ub, int vb) {
-    if (!ni.valid(ua, va) || !ni.valid(ub, vb)) return false;
+  // Why the link whose normals are compared at (ua, va) and (ub, vb) is cut, if it is.
+  enum Cut { kNone, kUpCrease, kMaterialCrease };
+  auto crease = [&](int ua, int va, int ub, int vb) {
+    if (!ni.valid(ua, va) || !ni.valid(ub, vb)) return kNone;
     const Eigen::Vector3f& na = ni.at(ua, va);
     const Eigen::Vector3f& nb = ni.at(ub, vb);
     const int a = va * w + ua, b = vb * w + ub;
-    if (na.dot(nb) >= opt.concave_cos) return false;
+    if (na.dot(nb) >= opt.concave_cos) return kNone;
+    const bool up = std::max(na.dot(opt.support_normal), nb.dot(opt.support_normal)) >= kFacesUpCos;
     // Where neither side faces up (two objects side by side in contact, or the faces of one object),
-    // the crease is cut only between two materials (pixelsOfTwoMaterials).
-    if (std::max(na.dot(opt.support_normal), nb.dot(opt.support_normal)) < kFacesUpCos &&
-        !pixelsOfTwoMaterials(cloud[a], cloud[b]))
-      return false;
+    // the crease is cut only between two materials (LinkOptions::support_normal).
+    if (!up && !pixelsOfTwoMaterials(cloud[a], cloud[b])) return kNone;
     const Eigen::Vector3f d = cloud[a].getVector3fMap() - cloud[b].getVector3fMap();
     // Convexity test of Stein et al., "Object Partitioning using Local Convexity" (CVPR 2014):
     // with normals towards the viewer, (n_a - n_b) . (x_a - x_b) > 0 for a convex edge.
-    return (na - nb).dot(d) < 0 && d.norm() < 0.15f;
+    if ((na - nb).dot(d) >= 0 || d.norm() >= 0.15f) return kNone;
+    return up ? kUpCrease : kMaterialCrease;
+  };
+  std::vector<std::pair<int, int>> material_cuts;
+  auto link = [&](int i, int j, Cut cut) {
+    if (cut == kNone) uf.unite(i, j);
+    else if (cut == kMaterialCrease) material_cuts.emplace_back(i, j);
+    else if (creases) creases->emplace_back(i, j);
   };
   for (int v = 0; v < h; ++v) {
     const char* row = keep.data() + static_cast<std::size_t>(v) * w;
@@ -57,12 +66,10 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
       const Eigen::Vector3f p = cloud[i].getVector3fMap();
       const float tol = linkTolerance(opt, p.z());
       if (u + 1 < w && keep[i + 1] && (cloud[i + 1].getVector3fMap() - p).norm() < tol) {
-        if (!concave(std::max(0, u - opt.offset), v, std::min(w - 1, u + 1 + opt.offset), v)) uf.unite(i, i + 1);
-        else if (creases) creases->emplace_back(i, i + 1);
+        link(i, i + 1, crease(std::max(0, u - opt.offset), v, std::min(w - 1, u + 1 + opt.offset), v));
       }
       if (v + 1 < h && keep[i + w] && (cloud[i + w].getVector3fMap() - p).norm() < tol) {
-        if (!concave(u, std::max(0, v - opt.offset), u, std::min(h - 1, v + 1 + opt.offset))) uf.unite(i, i + w);
-        else if (creases) creases->emplace_back(i, i + w);
+        link(i, i + w, crease(u, std::max(0, v - opt.offset), u, std::min(h - 1, v + 1 + opt.offset)));
       }
       // Across a run of pixels without depth to the next point of the row (column), when that
       // point is near enough in 3D; no crease test, the normals beside a hole are not reliable.
@@ -94,7 +101,39 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     }
     parts[slot[root]].push_back(i);
   }
-  return parts;
+  if (material_cuts.empty()) return parts;
+  // A cut between two materials that leaves a piece too small to be an object is not made: the
+  // piece goes back across the cut to the part nearest its colour (nearest pairs first, judged on
+  // the parts as cut, so the order of the cuts does not matter). Such pieces are the one-pixel
+  // strips the cut leaves along a crease (the links within the normals' offset of it are cut too)
+  // and pixels of one object that take its neighbour's colour where the colour image is a pixel or
+  // two off the depth image; dropped, they would leave gaps in the objects beside the crease.
+  std::vector<Eigen::Vector2f> chroma(parts.size());
+  std::vector<std::size_t> size(parts.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    chroma[k] = meanChromaticity(cloud, parts[k]);
+    size[k] = parts[k].size();
+  }
+  std::vector<std::tuple<float, int, int>> pairs;  // (colour distance, part, part)
+  for (const auto& [a, b] : material_cuts) {
+    const int pa = slot[uf.find(a)], pb = slot[uf.find(b)];
+    if (pa != pb) pairs.emplace_back((chroma[pa] - chroma[pb]).norm(), std::min(pa, pb), std::max(pa, pb));
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  UnionFind back(parts.size());
+  bool joined = false;
+  for (const auto& [d, pa, pb] : pairs) {
+    const int ra = back.find(pa), rb = back.find(pb);
+    if (ra == rb || std::min(size[ra], size[rb]) >= opt.min_part) continue;
+    back.unite(ra, rb);
+    size[back.find(ra)] = size[ra] + size[rb];
+    joined = true;
+  }
+  if (creases)
+    for (const auto& [a, b] : material_cuts)
+      if (back.find(slot[uf.find(a)]) != back.find(slot[uf.find(b)])) creases->emplace_back(a, b);
+  return joined ? joinParts(parts, back) : parts;
 }
 
 }  // namespace ccvfh::segment

@@ -1,6 +1,6 @@
 #pragma once
 // Region growing on the pixel grid: the parts that neighbouring pixels link into, a link being cut
-// at a depth jump or at a concave crease with an up-facing side, or between two materials.
+// at a depth jump or at a concave crease with an up-facing side or between two materials.
 #include <utility>
 #include <vector>
 
@@ -26,17 +26,22 @@ struct LinkOptions {
   // side faces of one colour, two objects side by side in contact seldom are of one colour.
   // Zero: no support plane known, no crease is cut.
   Eigen::Vector3f support_normal = Eigen::Vector3f::Zero();
+  // Fewest pixels of an object (--min-cluster-size): a cut between two materials that would leave
+  // a smaller piece is not made (connectedParts).
+  std::size_t min_part = 300;
 };
 
-// Whether two pixels' chromaticities (r, g over r + g + b) differ by 0.05 or more, step 5's bound
-// on one material (docs/segment.md), both being bright enough (r + g + b >= 90) to tell.
+// Whether two pixels' chromaticities (r, g over r + g + b) differ by the one-material bound
+// (kOneMaterialChroma) or more, both being bright enough (r + g + b >= 90) to tell.
 bool pixelsOfTwoMaterials(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b);
 
 // Largest distance two neighbouring pixels may be apart and still be one surface, at depth z.
 float linkTolerance(const LinkOptions& opt, float z);
 
 // Connected components of the `keep` pixels over 4-neighbour links that are neither a depth jump
-// nor a concave crease (and over holes, see LinkOptions::max_hole). Components in first-pixel order; indices ascending within each.
+// nor a concave crease (and over holes, see LinkOptions::max_hole). Components in first-pixel order;
+// indices ascending within each. A piece smaller than LinkOptions::min_part that only a cut between
+// two materials set apart goes back across it, to the part nearest its mean chromaticity.
 // `creases` (optional) receives the pixel pairs whose link was cut only because of a crease.
 std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::vector<char>& keep,
                                              const NormalImage& normals, const LinkOptions& opt,

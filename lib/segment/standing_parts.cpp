@@ -11,11 +11,6 @@
 namespace ccvfh::segment {
 namespace {
 
-// Parts of one object are of one material: the inside and the outside of a bowl, a bottle and its
-// handle. Their mean chromaticity (part_colour.hpp) differs by at most 0.031 on the mOSD bowls,
-// while two objects that meet in the image differ by 0.074 (mOSD learn6) to 0.63 (Washington
-// table_1's mug and cap); 0.05 lies between.
-constexpr float kSameMaterialChroma = 0.05f;
 // An overhang (below): pixels along which the upper part is nearer, and how much of the lower part
 // its outline must cover seen from above; 5-20 pixels and 0.5-0.9 give the same figures.
 constexpr int kMinOverhang = 10;
@@ -120,7 +115,7 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
   for (const auto& [pair, count] : touching) {
     if (count < 5) continue;
     // Every rule below joins parts of one object; parts of two materials are two objects.
-    if ((chroma[pair.first] - chroma[pair.second]).norm() >= kSameMaterialChroma) continue;
+    if ((chroma[pair.first] - chroma[pair.second]).norm() >= kOneMaterialChroma) continue;
     if (normals && standing[pair.first] != standing[pair.second]) {
       const int hanging = standing[pair.first] ? pair.second : pair.first;
       const int other = hanging == pair.first ? pair.second : pair.first;

@@ -1,7 +1,8 @@
 // The links of step 4 (region_growing.hpp) at a concave crease between two side faces: cut between
-// two materials, kept within one, kept where the pixels are too dark to tell. A hand-made inside
-// corner (two upright faces meeting at 90 degrees, the corner farthest from the camera), its normals
-// given, so the answer is known.
+// two materials, kept within one, kept where the pixels are too dark to tell or where the cut would
+// leave a piece smaller than an object. A hand-made inside corner (two upright faces of 20 x 10
+// pixels meeting at 90 degrees, the corner farthest from the camera), its normals given, so the
+// answer is known.
 #include <cmath>
 #include <cstdint>
 
@@ -17,11 +18,10 @@ struct Colour {
   std::uint8_t r, g, b;
 };
 
-// Whether the two faces, away from the corner (the links within the normals' offset of it are
-// crease links too, so the pixels next to the corner come out as thin strips of their own), are
-// one part.
-bool cornerJoined(Colour left, Colour right) {
-  constexpr int kCols = 40, kRows = 10;
+constexpr int kCols = 40, kRows = 10;
+
+// The parts of the corner, pieces of fewer than `min_part` pixels not being objects.
+std::vector<std::vector<int>> cornerParts(Colour left, Colour right, std::size_t min_part) {
   auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 0);
   std::vector<char> keep(static_cast<std::size_t>(kCols) * kRows, 1);
   for (int v = 0; v < kRows; ++v)
@@ -39,8 +39,14 @@ bool cornerJoined(Colour left, Colour right) {
   LinkOptions lo;
   lo.concave_cos = std::cos(20.0f * static_cast<float>(M_PI) / 180.0f);
   lo.support_normal = Eigen::Vector3f(0, -1, 0);  // both faces upright: neither faces up
+  lo.min_part = min_part;
+  return connectedParts(s.cloud, keep, s.normals, lo);
+}
+
+// Whether the two faces, away from the corner, are one part.
+bool cornerJoined(Colour left, Colour right, std::size_t min_part = 50) {
   int left_part = -1, right_part = -1, k = 0;
-  for (const auto& part : connectedParts(s.cloud, keep, s.normals, lo)) {
+  for (const auto& part : cornerParts(left, right, min_part)) {
     for (int i : part) {
       if (i == 5 * kCols + 5) left_part = k;
       if (i == 5 * kCols + kCols - 6) right_part = k;
@@ -53,6 +59,24 @@ bool cornerJoined(Colour left, Colour right) {
 
 TEST(RegionGrowing, AnUprightCreaseIsCutBetweenTwoMaterials) {
   EXPECT_FALSE(cornerJoined({200, 40, 40}, {40, 60, 200}));
+}
+
+// The links within the normals' offset of the corner are crease links too: the cut leaves the pixels
+// next to the corner as one-pixel strips, each too small to be an object, and each goes back to the
+// face of its colour. The two parts are exactly the two faces.
+TEST(RegionGrowing, TheCutLeavesTheTwoFacesWhole) {
+  const auto parts = cornerParts({200, 40, 40}, {40, 60, 200}, 50);
+  ASSERT_EQ(parts.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_EQ(parts[k].size(), static_cast<std::size_t>(kCols / 2 * kRows));
+    for (int i : parts[k]) EXPECT_EQ(i % kCols < kCols / 2, k == 0) << "pixel " << i;
+  }
+}
+
+// A face of 200 pixels is not cut off when an object has at least 300: it is no object of its own.
+TEST(RegionGrowing, ACutThatLeavesLessThanAnObjectIsNotMade) {
+  EXPECT_TRUE(cornerJoined({200, 40, 40}, {40, 60, 200}, 300));
+  EXPECT_EQ(cornerParts({200, 40, 40}, {40, 60, 200}, 300).size(), 1u);
 }
 
 TEST(RegionGrowing, AnUprightCreaseWithinOneMaterialIsNotCut) {
