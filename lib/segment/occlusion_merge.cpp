@@ -75,12 +75,8 @@ std::vector<std::vector<int>> mergeOccludedParts(const io::Cloud& cloud, const N
 
   constexpr int kMinVotes = 5;  // scanlines; one or two can be chance alignments
   // Two boxes side by side behind a nearer object look like one box cut by it: the chord test
-  // cannot tell them apart when their faces are coplanar. Their colours can. The two ends of one
-  // occluded object differ more than the touching parts of step 5 do (another face, another part
-  // of a print): at most 0.105 in mean chromaticity over mOSD learn's occluded group (learn31),
-  // 0.058 over Washington table_1; the two boxes joined on mOSD test57 and test58 differ by
-  // 0.145-0.198. The threshold lies between (docs/segment.md, step 7).
-  constexpr float kSameObjectChroma = 0.125f;
+  // cannot tell them apart when their faces are coplanar. Their colours can (kOneObjectChroma,
+  // part_colour.hpp; docs/segment.md, step 7).
   // The two ends of one surface hidden in its middle lie on the same scanlines, and across the
   // nearer object the chord lies in both on a fair share of those: 0.164-0.653 of the rows and
   // columns that cross both parts over every merge on mOSD learn and dev. A box and the clutter
@@ -99,7 +95,7 @@ std::vector<std::vector<int>> mergeOccludedParts(const io::Cloud& cloud, const N
     if (count < kMinVotes) continue;
     const auto& a = parts[pair.first];
     const auto& b = parts[pair.second];
-    if ((meanChromaticity(cloud, a) - meanChromaticity(cloud, b)).norm() >= kSameObjectChroma) continue;
+    if ((meanChromaticity(cloud, a) - meanChromaticity(cloud, b)).norm() >= kOneObjectChroma) continue;
     if (static_cast<float>(count) < kMinVoteShare * static_cast<float>(sharedLines(a, b))) continue;
     uf.unite(pair.first, pair.second);
   }

@@ -12,16 +12,17 @@
 
 namespace ccvfh::segment {
 
-bool pixelsOfTwoMaterials(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b) {
-  // Step 5's bound on one material (part_colour.hpp), here pixel to pixel; below kMinBrightness
-  // (r + g + b) a pixel's chromaticity is as noisy as that bound (a few levels of sensor noise over
-  // r + g + b), as in the shade of a crease, and says nothing.
+bool pixelsOfTwoObjects(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b) {
+  // Step 7's bound on one object's colours (part_colour.hpp), here pixel to pixel: pixels either
+  // side of a crease in one object differ as its faces and its print do, not only as one material
+  // does. Below kMinBrightness (r + g + b) a pixel's chromaticity is noise (a few levels of sensor
+  // noise over r + g + b), as in the shade of a crease, and says nothing.
   constexpr int kMinBrightness = 90;
   const int sa = a.r + a.g + a.b, sb = b.r + b.g + b.b;
   if (sa < kMinBrightness || sb < kMinBrightness) return false;
   const float dr = static_cast<float>(a.r) / sa - static_cast<float>(b.r) / sb;
   const float dg = static_cast<float>(a.g) / sa - static_cast<float>(b.g) / sb;
-  return dr * dr + dg * dg >= kOneMaterialChroma * kOneMaterialChroma;
+  return dr * dr + dg * dg >= kOneObjectChroma * kOneObjectChroma;
 }
 
 float linkTolerance(const LinkOptions& opt, float z) {
@@ -45,8 +46,8 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     if (na.dot(nb) >= opt.concave_cos) return kNone;
     const bool up = std::max(na.dot(opt.support_normal), nb.dot(opt.support_normal)) >= kFacesUpCos;
     // Where neither side faces up (two objects side by side in contact, or the faces of one object),
-    // the crease is cut only between two materials (LinkOptions::support_normal).
-    if (!up && !pixelsOfTwoMaterials(cloud[a], cloud[b])) return kNone;
+    // the crease is cut only between two objects' colours (LinkOptions::support_normal).
+    if (!up && !pixelsOfTwoObjects(cloud[a], cloud[b])) return kNone;
     const Eigen::Vector3f d = cloud[a].getVector3fMap() - cloud[b].getVector3fMap();
     // Convexity test of Stein et al., "Object Partitioning using Local Convexity" (CVPR 2014):
     // with normals towards the viewer, (n_a - n_b) . (x_a - x_b) > 0 for a convex edge.
@@ -102,7 +103,7 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     parts[slot[root]].push_back(i);
   }
   if (material_cuts.empty()) return parts;
-  // A cut between two materials that leaves a piece too small to be an object is not made: the
+  // A cut between two colours that leaves a piece too small to be an object is not made: the
   // piece goes back across the cut to the part nearest its colour (nearest pairs first, judged on
   // the parts as cut, so the order of the cuts does not matter). Such pieces are the one-pixel
   // strips the cut leaves along a crease (the links within the normals' offset of it are cut too)

@@ -1,6 +1,6 @@
 #pragma once
 // Region growing on the pixel grid: the parts that neighbouring pixels link into, a link being cut
-// at a depth jump or at a concave crease with an up-facing side or between two materials.
+// at a depth jump or at a concave crease with an up-facing side or between two objects' colours.
 #include <utility>
 #include <vector>
 
@@ -21,19 +21,20 @@ struct LinkOptions {
   // Washington Scenes frames 1-62: 3 more soda cans found; mOSD learn: one more object.
   int max_hole = 10;
   // Creases where one side faces up (within 15 degrees of the support normal) are cut: an object
-  // rests on another's upward face. A crease between side faces is cut only between two
-  // materials (pixelsOfTwoMaterials): a concave dent in one object (a bottle's grip) runs between
-  // side faces of one colour, two objects side by side in contact seldom are of one colour.
+  // rests on another's upward face. A crease between side faces is cut only where the pixels
+  // either side could not be one object's (pixelsOfTwoObjects): a concave dent in one object (a
+  // bottle's grip) runs between side faces of one colour, two objects side by side in contact
+  // seldom are of one colour.
   // Zero: no support plane known, no crease is cut.
   Eigen::Vector3f support_normal = Eigen::Vector3f::Zero();
-  // Fewest pixels of an object (--min-cluster-size): a cut between two materials that would leave
+  // Fewest pixels of an object (--min-cluster-size): a cut between two colours that would leave
   // a smaller piece is not made (connectedParts).
   std::size_t min_part = 300;
 };
 
-// Whether two pixels' chromaticities (r, g over r + g + b) differ by the one-material bound
-// (kOneMaterialChroma) or more, both being bright enough (r + g + b >= 90) to tell.
-bool pixelsOfTwoMaterials(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b);
+// Whether two pixels' chromaticities (r, g over r + g + b) differ by the one-object bound
+// (kOneObjectChroma) or more, both being bright enough (r + g + b >= 90) to tell.
+bool pixelsOfTwoObjects(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b);
 
 // Largest distance two neighbouring pixels may be apart and still be one surface, at depth z.
 float linkTolerance(const LinkOptions& opt, float z);
@@ -41,7 +42,7 @@ float linkTolerance(const LinkOptions& opt, float z);
 // Connected components of the `keep` pixels over 4-neighbour links that are neither a depth jump
 // nor a concave crease (and over holes, see LinkOptions::max_hole). Components in first-pixel order;
 // indices ascending within each. A piece smaller than LinkOptions::min_part that only a cut between
-// two materials set apart goes back across it, to the part nearest its mean chromaticity.
+// two colours set apart goes back across it, to the part nearest its mean chromaticity.
 // `creases` (optional) receives the pixel pairs whose link was cut only because of a crease.
 std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::vector<char>& keep,
                                              const NormalImage& normals, const LinkOptions& opt,

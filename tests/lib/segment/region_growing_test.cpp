@@ -1,6 +1,6 @@
 // The links of step 4 (region_growing.hpp) at a concave crease between two side faces: cut between
-// two materials, kept within one, kept where the pixels are too dark to tell or where the cut would
-// leave a piece smaller than an object. A hand-made inside corner (two upright faces of 20 x 10
+// two objects' colours, kept within one object's, kept where the pixels are too dark to tell or
+// where the cut would leave a piece smaller than an object. A hand-made inside corner (two upright faces of 20 x 10
 // pixels meeting at 90 degrees, the corner farthest from the camera), its normals given, so the
 // answer is known.
 #include <cmath>
@@ -57,7 +57,7 @@ bool cornerJoined(Colour left, Colour right, std::size_t min_part = 50) {
   return left_part == right_part;
 }
 
-TEST(RegionGrowing, AnUprightCreaseIsCutBetweenTwoMaterials) {
+TEST(RegionGrowing, AnUprightCreaseIsCutBetweenTwoObjectsColours) {
   EXPECT_FALSE(cornerJoined({200, 40, 40}, {40, 60, 200}));
 }
 
@@ -79,22 +79,25 @@ TEST(RegionGrowing, ACutThatLeavesLessThanAnObjectIsNotMade) {
   EXPECT_EQ(cornerParts({200, 40, 40}, {40, 60, 200}, 300).size(), 1u);
 }
 
-TEST(RegionGrowing, AnUprightCreaseWithinOneMaterialIsNotCut) {
+TEST(RegionGrowing, AnUprightCreaseWithinOneObjectsColoursIsNotCut) {
   EXPECT_TRUE(cornerJoined({200, 40, 40}, {200, 40, 40}));
   EXPECT_TRUE(cornerJoined({200, 40, 40}, {190, 45, 42}));  // 0.03 apart in chromaticity
+  EXPECT_TRUE(cornerJoined({200, 40, 40}, {200, 65, 45}));  // 0.10: another face or print of one object
 }
 
 TEST(RegionGrowing, PixelsTooDarkToTellDoNotCut) {
   EXPECT_TRUE(cornerJoined({40, 8, 8}, {8, 12, 40}));  // r + g + b 56 and 60
 }
 
-TEST(RegionGrowing, TwoMaterialsByChromaticity) {
+TEST(RegionGrowing, TwoObjectsByChromaticity) {
   pcl::PointXYZRGB a, b;
   a.r = 200, a.g = 40, a.b = 40;
   b.r = 100, b.g = 20, b.b = 20;  // the same colour in shade: one material
-  EXPECT_FALSE(pixelsOfTwoMaterials(a, b));
+  EXPECT_FALSE(pixelsOfTwoObjects(a, b));
+  b.r = 200, b.g = 65, b.b = 45;  // 0.10 apart: within what one object's faces and print differ by
+  EXPECT_FALSE(pixelsOfTwoObjects(a, b));
   b.r = 40, b.g = 60, b.b = 200;
-  EXPECT_TRUE(pixelsOfTwoMaterials(a, b));
+  EXPECT_TRUE(pixelsOfTwoObjects(a, b));
 }
 
 }  // namespace
