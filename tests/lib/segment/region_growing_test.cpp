@@ -1,0 +1,104 @@
+// The links of step 4 (region_growing.hpp) at a concave crease between two side faces: cut between
+// two objects' colours, kept within one object's, kept where the pixels are too dark to tell or
+// where the cut would leave a piece smaller than an object. A hand-made inside corner (two upright faces of 20 x 10
+// pixels meeting at 90 degrees, the corner farthest from the camera), its normals given, so the
+// answer is known.
+#include <cmath>
+#include <cstdint>
+
+#include <gtest/gtest.h>
+
+#include "hand_made_frame.hpp"
+#include "segment/region_growing.hpp"
+
+namespace ccvfh::segment {
+namespace {
+
+struct Colour {
+  std::uint8_t r, g, b;
+};
+
+constexpr int kCols = 40, kRows = 10;
+
+// The parts of the corner, pieces of fewer than `min_part` pixels not being objects.
+std::vector<std::vector<int>> cornerParts(Colour left, Colour right, std::size_t min_part) {
+  auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 0);
+  std::vector<char> keep(static_cast<std::size_t>(kCols) * kRows, 1);
+  for (int v = 0; v < kRows; ++v)
+    for (int u = 0; u < kCols; ++u) {
+      auto& p = s.cloud[static_cast<std::size_t>(v) * kCols + u];
+      const bool on_left = u < kCols / 2;
+      p.x = 0.002f * static_cast<float>(u - kCols / 2);
+      p.y = 0.002f * static_cast<float>(v - kRows / 2);
+      p.z = 1.04f - std::abs(p.x);
+      const Colour c = on_left ? left : right;
+      p.r = c.r, p.g = c.g, p.b = c.b;
+      s.normals.normal.emplace_back(on_left ? 0.7071f : -0.7071f, 0.0f, -0.7071f);
+      s.normals.valid_.push_back(1);
+    }
+  LinkOptions lo;
+  lo.concave_cos = std::cos(20.0f * static_cast<float>(M_PI) / 180.0f);
+  lo.support_normal = Eigen::Vector3f(0, -1, 0);  // both faces upright: neither faces up
+  lo.min_part = min_part;
+  return connectedParts(s.cloud, keep, s.normals, lo);
+}
+
+// Whether the two faces, away from the corner, are one part.
+bool cornerJoined(Colour left, Colour right, std::size_t min_part = 50) {
+  int left_part = -1, right_part = -1, k = 0;
+  for (const auto& part : cornerParts(left, right, min_part)) {
+    for (int i : part) {
+      if (i == 5 * kCols + 5) left_part = k;
+      if (i == 5 * kCols + kCols - 6) right_part = k;
+    }
+    ++k;
+  }
+  EXPECT_GE(left_part, 0);
+  return left_part == right_part;
+}
+
+TEST(RegionGrowing, AnUprightCreaseIsCutBetweenTwoObjectsColours) {
+  EXPECT_FALSE(cornerJoined({200, 40, 40}, {40, 60, 200}));
+}
+
+// The links within the normals' offset of the corner are crease links too: the cut leaves the pixels
+// next to the corner as one-pixel strips, each too small to be an object, and each goes back to the
+// face of its colour. The two parts are exactly the two faces.
+TEST(RegionGrowing, TheCutLeavesTheTwoFacesWhole) {
+  const auto parts = cornerParts({200, 40, 40}, {40, 60, 200}, 50);
+  ASSERT_EQ(parts.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_EQ(parts[k].size(), static_cast<std::size_t>(kCols / 2 * kRows));
+    for (int i : parts[k]) EXPECT_EQ(i % kCols < kCols / 2, k == 0) << "pixel " << i;
+  }
+}
+
+// A face of 200 pixels is not cut off when an object has at least 300: it is no object of its own.
+TEST(RegionGrowing, ACutThatLeavesLessThanAnObjectIsNotMade) {
+  EXPECT_TRUE(cornerJoined({200, 40, 40}, {40, 60, 200}, 300));
+  EXPECT_EQ(cornerParts({200, 40, 40}, {40, 60, 200}, 300).size(), 1u);
+}
+
+TEST(RegionGrowing, AnUprightCreaseWithinOneObjectsColoursIsNotCut) {
+  EXPECT_TRUE(cornerJoined({200, 40, 40}, {200, 40, 40}));
+  EXPECT_TRUE(cornerJoined({200, 40, 40}, {190, 45, 42}));  // 0.03 apart in chromaticity
+  EXPECT_TRUE(cornerJoined({200, 40, 40}, {200, 65, 45}));  // 0.10: another face or print of one object
+}
+
+TEST(RegionGrowing, PixelsTooDarkToTellDoNotCut) {
+  EXPECT_TRUE(cornerJoined({40, 8, 8}, {8, 12, 40}));  // r + g + b 56 and 60
+}
+
+TEST(RegionGrowing, TwoObjectsByChromaticity) {
+  pcl::PointXYZRGB a, b;
+  a.r = 200, a.g = 40, a.b = 40;
+  b.r = 100, b.g = 20, b.b = 20;  // the same colour in shade: one material
+  EXPECT_FALSE(pixelsOfTwoObjects(a, b));
+  b.r = 200, b.g = 65, b.b = 45;  // 0.10 apart: within what one object's faces and print differ by
+  EXPECT_FALSE(pixelsOfTwoObjects(a, b));
+  b.r = 40, b.g = 60, b.b = 200;
+  EXPECT_TRUE(pixelsOfTwoObjects(a, b));
+}
+
+}  // namespace
+}  // namespace ccvfh::segment
