@@ -38,7 +38,8 @@ struct LoadOptions {
   std::filesystem::path depth;  // empty: the Washington rule, <stem>_depth.png beside <stem>.png
   CameraIntrinsics camera;      // default: Kinect v1 as in the Washington datasets
   // false: the pair's colour image is not decoded (has_color false, every point white), for a
-  // reader that needs the points only; a PNG frame's colour is a third of its reading time.
+  // reader that needs the points only; it is some 60 % of reading a PNG frame (perf samples of
+  // ccvfh-segment on a table_1 frame).
   bool colour = true;
 };
 

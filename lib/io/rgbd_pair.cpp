@@ -46,7 +46,7 @@ LoadedCloud loadRgbdPair(const fs::path& colour, const fs::path& depth_given, co
   if (fs::exists(colour, ec) && !fs::exists(depth, ec))
     throw InputError(colour, "has no depth image " + depth.filename().string() + " beside it",
                      "an RGB-D pair needs <stem>_depth.png beside <stem>.png, or give the depth image explicitly");
-  // The two images are decoded at once, the colour on a thread of its own: each is about half of
+  // The two images are decoded at once, the colour on a thread of its own: some 60 % and 40 % of
   // reading a frame, most of it inflating. A damaged colour image is reported first, as when they
   // were read in turn.
   std::future<RasterImage> colour_job;
