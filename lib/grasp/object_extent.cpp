@@ -90,8 +90,9 @@ Eigen::Vector2d gridMinimum(const Side& pts, int bins, const Eigen::Vector2d& ce
 
 // Steepest descent on a grid of `step` within `half` of `centre`, to the best of the 8 neighbours
 // and, where none is better, of the 24 within two cells: the coarse passes leave the axis in the
-// basin of the truncated cost, where a walk of a few steps visits some 30 cells instead of the
-// window's 169 (43 ms of the chain frame's 126), and the wider ring steps over the small pits that
+// basin of the truncated cost, where a walk of a few steps costs 8 cells, at most 5 new ones per
+// step and the outer ring's 16 on stopping, instead of the window's 169 (the time it saves:
+// docs/results/grasp.md, "The shape fits' speed"), and the wider ring steps over the small pits that
 // the medians' noise leaves in it (on 150 Table II scenes 2 of 612 axes differ from the exhaustive
 // window's). Neighbours are compared in row order, ties to the first; a cell that gave up is
 // worse than the best so far and is never revisited.
