@@ -69,34 +69,24 @@ double balancedAccuracy(const std::vector<int>& truth, const std::vector<int>& p
 
 }  // namespace
 
-std::vector<int> oneAgainstOneVotes(const cv::ml::SVM& svm, const float* row, int class_count) {
+SvmDecision decisionOf(const cv::ml::SVM& svm, int class_count) {
+  SvmDecision d;
   const cv::Mat sv = svm.getSupportVectors();
-  const int dim = sv.cols;
-  const bool rbf = svm.getKernelType() == cv::ml::SVM::RBF;
-  const double gamma = svm.getGamma();
-  std::vector<double> k(sv.rows);
-  for (int s = 0; s < sv.rows; ++s) {
-    const float* v = sv.ptr<float>(s);
-    double acc = 0;
-    if (rbf) {
-      for (int i = 0; i < dim; ++i) { const double d = double(v[i]) - row[i]; acc += d * d; }
-      k[s] = std::exp(-gamma * acc);
-    } else {
-      for (int i = 0; i < dim; ++i) acc += double(v[i]) * row[i];
-      k[s] = acc;
-    }
-  }
-  std::vector<int> votes(class_count, 0);
+  d.dimension = static_cast<std::size_t>(sv.cols);
+  d.sv_count = static_cast<std::size_t>(sv.rows);
+  d.rbf = svm.getKernelType() == cv::ml::SVM::RBF;
+  d.gamma = d.rbf ? svm.getGamma() : 0.0;
+  d.support_vectors.reserve(d.sv_count * d.dimension);
+  for (int s = 0; s < sv.rows; ++s) d.support_vectors.insert(d.support_vectors.end(), sv.ptr<float>(s), sv.ptr<float>(s) + sv.cols);
   cv::Mat alpha, index;
-  int df = 0;
-  for (int i = 0; i < class_count; ++i)
-    for (int j = i + 1; j < class_count; ++j, ++df) {
-      double sum = -svm.getDecisionFunction(df, alpha, index);
-      for (int t = 0; t < alpha.cols * alpha.rows; ++t)
-        sum += alpha.at<double>(t) * k[index.at<int>(t)];
-      ++votes[sum > 0 ? i : j];
-    }
-  return votes;
+  for (int df = 0; df < class_count * (class_count - 1) / 2; ++df) {
+    SvmDecision::Pair p;
+    p.rho = svm.getDecisionFunction(df, alpha, index);
+    p.alpha.assign(alpha.ptr<double>(0), alpha.ptr<double>(0) + alpha.total());
+    p.index.assign(index.ptr<int>(0), index.ptr<int>(0) + index.total());
+    d.pairs.push_back(std::move(p));
+  }
+  return d;
 }
 
 void SvmClassifier::checkCompatible(const io::FeatureTable& t, const std::string& file) const {
@@ -118,19 +108,14 @@ std::vector<Prediction> SvmClassifier::predict(const io::FeatureTable& t, double
   scaling.apply(t.values.data(), t.rows(), scaled);
   std::vector<Prediction> out(t.rows());
   if (t.rows() == 0) return out;
-  const cv::Mat x = toMat(scaled, t.rows(), dimension);
   std::vector<float> for_novelty;
   if (!novelty.empty()) novelty.scaling.apply(t.values.data(), t.rows(), for_novelty);
   const int k = static_cast<int>(classes.size());
+  if (decision.classCount() != k) throw std::logic_error("SvmClassifier::predict: the decision does not match the classes");
   for (std::size_t r = 0; r < t.rows(); ++r) {
-    // One row at a time: OpenCV runs a batch through cv::parallel_for_, whose first call starts
-    // TBB's thread pool, a few milliseconds of a classify that has a dozen rows. A row's class
-    // does not depend on the others'.
-    out[r].predicted = static_cast<int>(std::lround(svm->predict(x.row(static_cast<int>(r)))));
-    if (out[r].predicted < 0 || out[r].predicted >= k) throw std::runtime_error("SVM predicted an unknown class index");
-    const float* row = x.ptr<float>(static_cast<int>(r));
-    const auto votes = oneAgainstOneVotes(*svm, row, k);
-    out[r].votes = k > 1 ? double(votes[out[r].predicted]) / (k - 1) : 1.0;
+    const std::vector<int> votes = decision.votes(scaled.data() + r * dimension);
+    out[r].predicted = SvmDecision::winner(votes);
+    out[r].votes = double(votes[static_cast<std::size_t>(out[r].predicted)]) / (k - 1);
     if (classes[out[r].predicted] == io::kUnknownLabel) {
       out[r].score = 0;
       out[r].unknown = true;
@@ -309,6 +294,7 @@ SvmClassifier trainClassifier(const io::FeatureTable& t, const TrainOptions& o, 
   std::vector<float> all;
   m.scaling.apply(t.values.data(), t.rows(), all);
   m.svm = fitSvm(toMat(all, t.rows(), t.dimension), cv::Mat(y, true), o.kernel, m.c, m.gamma, m.class_weights);
+  m.decision = decisionOf(*m.svm, k);
   // The novelty's space is standardised on the known classes' rows: the background class's
   // spread would otherwise reweigh the bins that tell the objects apart.
   std::vector<bool> known(t.rows());

@@ -15,6 +15,7 @@
 #include "io/progress.hpp"
 #include "learn/feature_scaling.hpp"
 #include "learn/novelty.hpp"
+#include "learn/svm_decision.hpp"
 #include "learn/train_options.hpp"
 
 namespace ccvfh::learn {
@@ -61,6 +62,9 @@ struct SvmClassifier {
   CrossValidation cross_validation;
   NoveltyModel novelty;
   double reject_below = 0;  // the default of predict(); TrainOptions::reject_below
+  // What predict() uses. `svm` is OpenCV's own, kept to write model.yml; a model read from its
+  // cache (loadClassifier) has none.
+  SvmDecision decision;
   cv::Ptr<cv::ml::SVM> svm;
   // Set by loadClassifier: the file's size and the FNV-1a of its bytes (io/content_hash.hpp), found
   // with its checksum, so that a report names the model without reading and hashing it again.
@@ -98,9 +102,7 @@ void saveClassifier(const std::filesystem::path& path, const SvmClassifier& mode
 // Throws io::InputError naming the file when it is not a ccvfh model.
 SvmClassifier loadClassifier(const std::filesystem::path& path);
 
-// The one-against-one votes for `row` (already scaled), recomputed from the SVM's decision
-// functions (OpenCV ml/src/svm.cpp, PredictBody: sum = -rho + sum_k alpha_k K(sv_k, x),
-// vote to the first class of the pair when sum > 0). Tested against SVM::predict.
-std::vector<int> oneAgainstOneVotes(const cv::ml::SVM& svm, const float* row, int class_count);
+// The decision functions of a trained (or read) OpenCV SVM of `class_count` classes.
+SvmDecision decisionOf(const cv::ml::SVM& svm, int class_count);
 
 }  // namespace ccvfh::learn

@@ -4,12 +4,15 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <optional>
 #include <opencv2/core.hpp>
 
 #include "io/atomic_file.hpp"
 #include "io/content_hash.hpp"
 #include "io/input_error.hpp"
+#include "io/mapped_file.hpp"
 #include "learn/svm_classifier.hpp"
+#include "learn/svm_model_cache.hpp"
 
 namespace ccvfh::learn {
 namespace fs = std::filesystem;
@@ -120,6 +123,8 @@ void saveClassifier(const fs::path& path, const SvmClassifier& m) {
   std::string text = f.releaseAndGetString();
   const std::size_t at = text.rfind(kChecksumPrefix + kChecksumPlaceholder) + kChecksumPrefix.size();
   text.replace(at, kChecksumPlaceholder.size(), io::hex64(io::fnv1a64(text.data(), text.size())));
+  // The cache first: if the model's write fails, the cache names another text and is ignored.
+  io::writeFileAtomic(modelCachePath(path), modelCacheBytes(m, text.size(), io::fnv1a64(text.data(), text.size())));
   io::writeFileAtomic(path, text);
 }
 
@@ -174,26 +179,13 @@ void checkSvmNode(const cv::FileNode& svm, const fs::path& path) {
   }
 }
 
-std::string readModelText(const fs::path& path) {
-  // One read of the whole file: byte by byte (istreambuf_iterator), reading and the control-byte
-  // scan below took 5 % of ccvfh-eval classify's CPU on a 1.1 MB scenes model (perf samples).
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw io::InputError(path, "cannot be read", "check the path and its permissions");
-  const std::streamoff size = in.tellg();
-  std::string text(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
-  in.seekg(0);
-  if (size < 0 || !in.read(text.data(), size))
-    throw io::InputError(path, "cannot be read", "check the path and its permissions");
-  return text;
-}
-
 // OpenCV 4.6's YAML/JSON parser trusts its input: fuzzing found NUL bytes and mangled
 // indentation that make it loop forever, besides gigabyte allocations and stray exceptions.
 // A model is a file ccvfh-train wrote, so any damage shows as a checksum mismatch, and the
 // damaged text never reaches OpenCV's parser. The node checks below remain for files whose
 // checksum was forged by hand.
 // Returns the FNV-1a of the whole text, which shares all but its last few bytes with the checksum's.
-std::uint64_t checkChecksum(const std::string& text, const fs::path& path) {
+std::uint64_t checkChecksum(std::string_view text, const fs::path& path) {
   const std::string redo = "the model file is damaged or was edited; re-train it with ccvfh-train";
   // A branch-free pass first (the compiler vectorises it); the byte is looked for only when there is one.
   auto control = [](char ch) {
@@ -221,17 +213,36 @@ std::uint64_t checkChecksum(const std::string& text, const fs::path& path) {
   return io::fnv1a64(text.data() + digits, text.size() - digits, prefix);
 }
 
+// The cache beside the model, when there is a sound one of this very text (svm_model_cache.hpp).
+std::optional<SvmClassifier> readCache(const fs::path& path, std::uint64_t size, std::uint64_t hash) {
+  const fs::path cache = modelCachePath(path);
+  std::error_code ec;
+  if (!fs::is_regular_file(cache, ec)) return std::nullopt;
+  try {
+    const io::MappedFile bytes(cache, "model cache");
+    return parseModelCache(bytes.bytes(), size, hash);
+  } catch (const io::InputError&) {
+    return std::nullopt;
+  }
+}
+
 SvmClassifier readClassifierFile(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw io::InputError(path, "does not exist", "train one with ccvfh-train");
   if (!fs::is_regular_file(path, ec)) throw io::InputError(path, "is not a file", "give the model file, not a folder");
-  const std::string text = readModelText(path);
+  const io::MappedFile file(path, "model file");
+  const std::string_view text = file.bytes();
   const std::uint64_t file_hash = checkChecksum(text, path);
+  if (std::optional<SvmClassifier> cached = readCache(path, text.size(), file_hash)) {
+    cached->file_size = text.size();
+    cached->file_fnv1a64 = file_hash;
+    return std::move(*cached);
+  }
   cv::FileStorage f;
   // OpenCV's parser throws cv::Exception on most damage, but std::length_error / bad_alloc on some
   // (found by fuzz/model_fuzz.cpp: a mangled string length), so everything is caught here.
   try {
-    f.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    f.open(std::string(text), cv::FileStorage::READ | cv::FileStorage::MEMORY);
   } catch (const std::exception&) {
     throw io::InputError(path, "is not a readable OpenCV YAML/JSON file", "train one with ccvfh-train");
   }
@@ -300,9 +311,10 @@ SvmClassifier readClassifierFile(const fs::path& path) {
   checkSvmNode(f["opencv_ml_svm"], path);
   checkMatrices(f["opencv_ml_svm"], path);
   m.svm = cv::Algorithm::read<cv::ml::SVM>(f["opencv_ml_svm"]);
+  if (m.svm && m.svm->isTrained()) m.decision = decisionOf(*m.svm, static_cast<int>(m.classes.size()));
   if (!m.svm || !m.svm->isTrained() || m.svm->getVarCount() != static_cast<int>(m.dimension) ||
       m.classes.size() < 2 || m.scaling.mean.size() != m.dimension || m.scaling.scale.size() != m.dimension ||
-      m.class_counts.size() != m.classes.size())
+      m.class_counts.size() != m.classes.size() || !m.decision.consistent() || m.decision.dimension != m.dimension)
     throw io::InputError(path, "is inconsistent (SVM, classes and scaling disagree on the dimension or class count)",
                          "re-train the model with ccvfh-train");
   m.file_size = text.size();

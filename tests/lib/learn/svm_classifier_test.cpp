@@ -6,6 +6,7 @@
 
 #include "io/content_hash.hpp"
 #include "learn/grid_cells.hpp"
+#include "learn/svm_model_cache.hpp"
 
 #include "blobs.hpp"
 #include "io/input_error.hpp"
@@ -46,8 +47,7 @@ TEST(SvmClassifier, VotesRecomputedFromDecisionFunctionsAgreeWithOpenCv) {
     for (std::size_t r = 0; r < test.rows(); ++r) {
       const cv::Mat row(1, static_cast<int>(m.dimension), CV_32F, x.data() + r * m.dimension);
       const int opencv = static_cast<int>(m.svm->predict(row));
-      const auto votes = oneAgainstOneVotes(*m.svm, x.data() + r * m.dimension, 4);
-      const int ours = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+      const int ours = SvmDecision::winner(decisionOf(*m.svm, 4).votes(x.data() + r * m.dimension));
       EXPECT_EQ(ours, opencv) << "row " << r << " kernel " << kernelName(k);
     }
   }
@@ -89,6 +89,86 @@ TEST(SvmClassifier, SavedModelKeepsScalingAndPredictsTheSame) {
       EXPECT_EQ(a[i].score, b[i].score);
     }
   }
+}
+
+// A model read from its cache (model.yml.cbor) and one read from model.yml alone are the same
+// model: the same numbers, the same predictions, bit for bit, and the file's identity.
+void expectSameModel(const SvmClassifier& a, const SvmClassifier& b) {
+  EXPECT_EQ(a.descriptor, b.descriptor);
+  EXPECT_EQ(a.parameters, b.parameters);
+  EXPECT_EQ(a.classes, b.classes);
+  EXPECT_EQ(a.class_counts, b.class_counts);
+  EXPECT_EQ(a.scaling.mean, b.scaling.mean);
+  EXPECT_EQ(a.scaling.scale, b.scaling.scale);
+  EXPECT_EQ(a.c, b.c);
+  EXPECT_EQ(a.gamma, b.gamma);
+  EXPECT_EQ(a.class_weights, b.class_weights);
+  EXPECT_EQ(a.cross_validation.seed, b.cross_validation.seed);
+  EXPECT_EQ(a.cross_validation.chosen, b.cross_validation.chosen);
+  ASSERT_EQ(a.cross_validation.grid.size(), b.cross_validation.grid.size());
+  for (std::size_t i = 0; i < a.cross_validation.grid.size(); ++i)
+    EXPECT_EQ(a.cross_validation.grid[i].fold_scores, b.cross_validation.grid[i].fold_scores);
+  EXPECT_EQ(a.reject_below, b.reject_below);
+  EXPECT_EQ(a.decision.support_vectors, b.decision.support_vectors);
+  ASSERT_EQ(a.decision.pairs.size(), b.decision.pairs.size());
+  for (std::size_t i = 0; i < a.decision.pairs.size(); ++i) {
+    EXPECT_EQ(a.decision.pairs[i].rho, b.decision.pairs[i].rho);
+    EXPECT_EQ(a.decision.pairs[i].alpha, b.decision.pairs[i].alpha);
+    EXPECT_EQ(a.decision.pairs[i].index, b.decision.pairs[i].index);
+  }
+  ASSERT_EQ(a.novelty.classes.size(), b.novelty.classes.size());
+  for (std::size_t i = 0; i < a.novelty.classes.size(); ++i) {
+    EXPECT_EQ(a.novelty.classes[i].reference, b.novelty.classes[i].reference);
+    EXPECT_EQ(a.novelty.classes[i].calibration, b.novelty.classes[i].calibration);
+    EXPECT_EQ(a.novelty.classes[i].log_sd, b.novelty.classes[i].log_sd);
+  }
+  EXPECT_EQ(a.file_size, b.file_size);
+  EXPECT_EQ(a.file_fnv1a64, b.file_fnv1a64);
+}
+
+TEST(SvmClassifier, TheCacheGivesTheModelThatTheFileAloneGives) {
+  test::ScratchDir dir;
+  const auto train = blobs(3, 20, 5, 1.5, 21), test = blobs(3, 10, 5, 1.5, 22);
+  for (const char* name : {"m.yml", "m.json"}) {
+    saveClassifier(dir / name, trainClassifier(train, smallGrid(), "t.csv"));
+    ASSERT_TRUE(std::filesystem::is_regular_file(modelCachePath(dir / name))) << name;
+    const SvmClassifier cached = loadClassifier(dir / name);
+    EXPECT_FALSE(cached.svm) << name << ": not read from its cache";
+    const std::string cache = test::readText(modelCachePath(dir / name));
+    std::filesystem::remove(modelCachePath(dir / name));
+    const SvmClassifier plain = loadClassifier(dir / name);
+    EXPECT_TRUE(plain.svm) << name;
+    expectSameModel(cached, plain);
+    const auto a = cached.predict(test), b = plain.predict(test);
+    for (std::size_t i = 0; i < test.rows(); ++i) {
+      EXPECT_EQ(a[i].predicted, b[i].predicted);
+      EXPECT_EQ(a[i].votes, b[i].votes);
+      EXPECT_EQ(a[i].score, b[i].score);
+    }
+    // A damaged cache, anywhere, is ignored: the model is read from the file.
+    for (const std::size_t at : {std::size_t{3}, std::size_t{20}, cache.size() / 2, cache.size() - 20, cache.size() - 2}) {
+      std::string bad = cache;
+      bad[at] = static_cast<char>(bad[at] ^ 0x10);
+      test::writeText(modelCachePath(dir / name), bad);
+      const SvmClassifier r = loadClassifier(dir / name);
+      EXPECT_TRUE(r.svm) << name << ": a cache damaged at byte " << at << " was used";
+      expectSameModel(r, plain);
+    }
+    test::writeText(modelCachePath(dir / name), cache.substr(0, cache.size() / 2));
+    EXPECT_TRUE(loadClassifier(dir / name).svm) << name << ": a truncated cache was used";
+  }
+}
+
+TEST(SvmClassifier, ACacheOfAnotherModelIsIgnored) {
+  test::ScratchDir dir;
+  saveClassifier(dir / "a.yml", trainClassifier(blobs(3, 15, 4, 2.0, 31), smallGrid(), "t.csv"));
+  saveClassifier(dir / "b.yml", trainClassifier(blobs(3, 15, 4, 2.0, 32), smallGrid(), "t.csv"));
+  // b's text beside a's cache, as a model copied over another leaves them.
+  std::filesystem::copy_file(dir / "b.yml", dir / "a.yml", std::filesystem::copy_options::overwrite_existing);
+  const SvmClassifier r = loadClassifier(dir / "a.yml");
+  EXPECT_TRUE(r.svm) << "a.yml's stale cache was used";
+  std::filesystem::remove(modelCachePath(dir / "b.yml"));
+  expectSameModel(r, loadClassifier(dir / "b.yml"));
 }
 
 TEST(SvmClassifier, RefusesFeaturesItWasNotTrainedFor) {
