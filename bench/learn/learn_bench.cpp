@@ -11,6 +11,8 @@
 #include <random>
 #include <string>
 
+#include <opencv2/ml.hpp>
+
 #include "io/feature_table.hpp"
 #include "learn/svm_classifier.hpp"
 
@@ -91,9 +93,9 @@ int main(int argc, char** argv) {
   const double eval_s = seconds(t0), eval_cpu = cpuSeconds() - cpu0;
   std::size_t correct = 0;
   for (std::size_t i = 0; i < test.rows(); ++i) correct += model.classes[predictions[i].predicted] == test.labels[i];
-  std::printf("ours    : train+grid %.2f s wall, %.2f s CPU (C=%g gamma=%g, %d SVs), eval %.3f s wall, %.3f s CPU (%zu rows, accuracy %.4f), "
+  std::printf("ours    : train+grid %.2f s wall, %.2f s CPU (C=%g gamma=%g, %zu SVs), eval %.3f s wall, %.3f s CPU (%zu rows, accuracy %.4f), "
               "peak RSS %.1f MiB after train, %.1f MiB after eval\n",
-              train_s, train_cpu, model.c, model.gamma, model.svm->getSupportVectors().rows, eval_s, eval_cpu, test.rows(),
+              train_s, train_cpu, model.c, model.gamma, model.decision.sv_count, eval_s, eval_cpu, test.rows(),
               double(correct) / test.rows(), train_mib, peakMiB());
   if (!baseline) return 0;
 

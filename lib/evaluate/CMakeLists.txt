@@ -8,7 +8,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/segmentation.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/classification.cmake OPTIONAL)
 if(CCVFH_EVALUATE_SOURCES)
   ccvfh_stage_library(ccvfh_evaluate SOURCES ${CCVFH_EVALUATE_SOURCES} DEPENDS ccvfh_io ${CCVFH_EVALUATE_DEPENDS})
-  ccvfh_unity_group(ccvfh_evaluate opencv ${CMAKE_CURRENT_SOURCE_DIR}/classification_report.cpp)
   # The confusion matrix and the grasp overlay (OpenCV imgproc), loaded only when drawn.
   ccvfh_optional_module(ccvfh_evaluate_draw SOURCES confusion_image.cpp grasp_overlay.cpp draw_entry.cpp
     DEPENDS ccvfh_evaluate ccvfh_grasp ccvfh_segment ccvfh_opencv)

@@ -5,4 +5,3 @@ list(APPEND CCVFH_EVALUATE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/comparison_table.cpp
   ${CMAKE_CURRENT_LIST_DIR}/end_to_end.cpp
   ${CMAKE_CURRENT_LIST_DIR}/draw_module.cpp)
-list(APPEND CCVFH_EVALUATE_DEPENDS ccvfh_opencv)

@@ -4,7 +4,6 @@
 #include <fstream>
 
 #include "io/atomic_file.hpp"
-#include "io/bgr_raster.hpp"
 #include "io/content_hash.hpp"
 #include "io/csv.hpp"
 #include "io/feature_table.hpp"
@@ -89,9 +88,9 @@ void writeClassifyOutputs(const fs::path& dir, const ClassifyReport& r,
     return;
   }
   // Drawn before the folder is made: without the drawing module, nothing is written.
-  const cv::Mat img = drawConfusionMatrix(*metrics, r.descriptor + ": confusion matrix");
+  const io::RasterImage img = drawConfusionMatrix(*metrics, r.descriptor + ": confusion matrix");
   io::ensureDirectory(dir);
-  const std::string png = io::encodePng(io::rasterFromBgr(img));
+  const std::string png = io::encodePng(img);
   // One set: a full disk leaves the previous four files or none, never a mix of two runs.
   // metrics.json last, because the pipeline scripts take it as the sign that the step is done.
   io::writeFilesAtomic({{dir / "predictions.csv", predictionsCsv(r)},

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/core.hpp>
 
 #include "evaluate/classification_metrics.hpp"
+#include "io/raster_image.hpp"
 
 namespace ccvfh::evaluate {
 
@@ -46,7 +46,7 @@ nlohmann::json metricsJson(const ClassifyReport& r, const ClassificationMetrics&
 
 // Confusion matrix as an image: one cell per (true, predicted) pair shaded by the row share,
 // counts written in the cells, class names on both axes.
-cv::Mat drawConfusionMatrix(const ClassificationMetrics& m, const std::string& title);
+io::RasterImage drawConfusionMatrix(const ClassificationMetrics& m, const std::string& title);  // through the drawing module
 
 // Writes predictions.csv always; metrics.json, table.md and confusion.png when `metrics` is set.
 // Every file is written atomically.

@@ -4,7 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "evaluate/draw_module.hpp"
+#include "evaluate/confusion_image.hpp"
 
 namespace ccvfh::evaluate {
 

@@ -9,21 +9,32 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/core.hpp>
 
 #include "evaluate/classification_metrics.hpp"
 #include "io/camera_intrinsics.hpp"
+#include "io/raster_image.hpp"
 #include "segment/segmentation.hpp"
 
 namespace ccvfh::evaluate {
 
+// The chosen grasps of a plan.json to draw on the frame they were planned in (ccvfh-eval overlay
+// --plan): each finger's footprint, the closing line between the fingers, and the grasp point.
+struct GraspsToDraw {
+  const nlohmann::json* plan = nullptr;
+  std::string plan_name;   // for messages
+  std::string input_path;  // the frame's: plan scenes[].input_path
+  io::CameraIntrinsics camera;
+  int drawn = 0;           // set: how many objects' grasps were drawn
+};
+
+// Across the module's boundary only rasters (RGB, as io::encodePng takes them) pass, so that
+// the tool itself links no OpenCV.
 struct EvaluateDrawModule {
   std::size_t metrics_size = 0;  // what the loader checks: a module of another build is refused
-  cv::Mat (*confusion)(const ClassificationMetrics& m, const std::string& title) = nullptr;
-  int (*grasps)(cv::Mat& bgr, const nlohmann::json& plan, const std::string& plan_name, const std::string& input_path,
-                const io::CameraIntrinsics& camera) = nullptr;
-  cv::Mat (*overlay)(const io::Cloud& cloud, const segment::Segmentation& seg, const std::vector<std::string>& captions,
-                     const std::vector<bool>& greyed) = nullptr;  // segment::renderOverlay
+  io::RasterImage (*confusion)(const ClassificationMetrics& m, const std::string& title) = nullptr;
+  io::RasterImage (*overlay)(const io::Cloud& cloud, const segment::Segmentation& seg,
+                             const std::vector<std::string>& captions, const std::vector<bool>& greyed,
+                             GraspsToDraw* grasps) = nullptr;
 };
 
 inline constexpr const char* kEvaluateDrawModule = "libccvfh_evaluate_draw.so";
@@ -33,14 +44,9 @@ inline constexpr const char* kEvaluateDrawEntry = "ccvfh_evaluate_draw_module";
 const EvaluateDrawModule& evaluateDrawModule();
 
 // segment::renderOverlay (segment/overlay.hpp) through the module: the frame with each object
-// tinted and captioned.
-cv::Mat drawSegmentOverlay(const io::Cloud& cloud, const segment::Segmentation& seg,
-                           const std::vector<std::string>& captions, const std::vector<bool>& greyed);
-
-// The module's own functions, behind drawConfusionMatrix (classification_report.hpp) and
-// drawGrasps (grasp_overlay.hpp).
-cv::Mat renderConfusionMatrix(const ClassificationMetrics& m, const std::string& title);
-int renderGrasps(cv::Mat& bgr, const nlohmann::json& plan, const std::string& plan_name, const std::string& input_path,
-                 const io::CameraIntrinsics& camera);
+// tinted and captioned, and the grasps of `grasps` when it is given.
+io::RasterImage drawSegmentOverlay(const io::Cloud& cloud, const segment::Segmentation& seg,
+                                   const std::vector<std::string>& captions, const std::vector<bool>& greyed,
+                                   GraspsToDraw* grasps = nullptr);
 
 }  // namespace ccvfh::evaluate

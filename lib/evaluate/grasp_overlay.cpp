@@ -1,5 +1,5 @@
-// drawGrasps (grasp_overlay.hpp), built into the drawing module (draw_module.hpp).
-#include "evaluate/draw_module.hpp"
+// The grasps drawn on a frame (grasp_overlay.hpp), built into the drawing module (draw_module.hpp).
+#include "evaluate/grasp_overlay.hpp"
 
 #include <vector>
 

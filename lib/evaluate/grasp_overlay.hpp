@@ -12,8 +12,9 @@
 namespace ccvfh::evaluate {
 
 // Draws every planned object of `plan` whose scene is `input_path` (plan scenes[].input_path).
-// Returns how many were drawn.
-int drawGrasps(cv::Mat& bgr, const nlohmann::json& plan, const std::string& plan_name, const std::string& input_path,
+// Returns how many were drawn. Built into the drawing module: the tool calls drawSegmentOverlay
+// with GraspsToDraw (draw_module.hpp).
+int renderGrasps(cv::Mat& bgr, const nlohmann::json& plan, const std::string& plan_name, const std::string& input_path,
                const io::CameraIntrinsics& camera);
 
 }  // namespace ccvfh::evaluate

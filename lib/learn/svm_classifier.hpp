@@ -5,11 +5,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/ml.hpp>
 
 #include "io/feature_table.hpp"
 #include "io/progress.hpp"
@@ -17,6 +17,10 @@
 #include "learn/novelty.hpp"
 #include "learn/svm_decision.hpp"
 #include "learn/train_options.hpp"
+
+namespace cv::ml {
+class SVM;  // OpenCV's; only training and the model's text need its header
+}  // namespace cv::ml
 
 namespace ccvfh::learn {
 
@@ -65,7 +69,7 @@ struct SvmClassifier {
   // What predict() uses. `svm` is OpenCV's own, kept to write model.yml; a model read from its
   // cache (loadClassifier) has none.
   SvmDecision decision;
-  cv::Ptr<cv::ml::SVM> svm;
+  std::shared_ptr<cv::ml::SVM> svm;
   // Set by loadClassifier: the file's size and the FNV-1a of its bytes (io/content_hash.hpp), found
   // with its checksum, so that a report names the model without reading and hashing it again.
   std::uintmax_t file_size = 0;

@@ -7,8 +7,6 @@
 
 #include "eval_commands.hpp"
 #include "evaluate/draw_module.hpp"
-#include "evaluate/grasp_overlay.hpp"
-#include "io/bgr_raster.hpp"
 #include "io/png_codec.hpp"
 #include "grasp/predictions.hpp"
 #include "io/camera_intrinsics.hpp"
@@ -51,11 +49,12 @@ EvalCommand addOverlayCommand(CLI::App& parent) {
       captions[k] = it == predicted.end() ? "?" : it->second;
       greyed[k] = captions[k] == io::kUnknownLabel;  // no known object: drawn in grey
     }
-    cv::Mat image = evaluate::drawSegmentOverlay(*loaded.cloud, seg, captions, greyed);
-    if (!a->plan.empty())
-      spdlog::info("{}: {} grasps drawn", a->plan,
-                   evaluate::drawGrasps(image, io::readJsonFile(a->plan), a->plan, scene, loaded.camera));
-    io::writePng(a->output, io::rasterFromBgr(image));
+    const nlohmann::json plan = a->plan.empty() ? nlohmann::json() : io::readJsonFile(a->plan);
+    evaluate::GraspsToDraw grasps{&plan, a->plan, scene, loaded.camera};
+    const io::RasterImage image =
+        evaluate::drawSegmentOverlay(*loaded.cloud, seg, captions, greyed, a->plan.empty() ? nullptr : &grasps);
+    if (!a->plan.empty()) spdlog::info("{}: {} grasps drawn", a->plan, grasps.drawn);
+    io::writePng(a->output, image);
     spdlog::info("{}: {} of {} objects have a prediction; wrote {} in {:.2f} s", a->segments, shown, captions.size(),
                  a->output, elapsedSeconds());
     return 0;

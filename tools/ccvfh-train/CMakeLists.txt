@@ -1,3 +1,3 @@
 ccvfh_tool(ccvfh-train
   SOURCES main.cpp train_command.cpp split_command.cpp
-  DEPENDS ccvfh_learn ccvfh_io)
+  DEPENDS ccvfh_learn_train ccvfh_io)

@@ -121,7 +121,7 @@ int runTrain(int argc, char** argv) {
     logCrossValidation(model);
     learn::saveClassifier(output, model);
     spdlog::info("wrote {} ({} kernel, C={:g}, gamma={:g}, {} support vectors) in {:.2f} s", output,
-                 learn::kernelName(model.kernel), model.c, model.gamma, model.svm->getSupportVectors().rows,
+                 learn::kernelName(model.kernel), model.c, model.gamma, model.decision.sv_count,
                  elapsedSeconds());
     return 0;
   });

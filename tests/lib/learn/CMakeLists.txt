@@ -1,3 +1,3 @@
 ccvfh_add_test(learn_test
   SOURCES feature_scaling_test.cpp data_split_test.cpp svm_classifier_test.cpp grid_cells_test.cpp novelty_test.cpp
-  DEPENDS ccvfh_learn ccvfh_io)
+  DEPENDS ccvfh_learn_train ccvfh_io)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <opencv2/ml.hpp>
 
 #include "io/content_hash.hpp"
 #include "learn/grid_cells.hpp"

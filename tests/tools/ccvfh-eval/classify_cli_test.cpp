@@ -1,4 +1,8 @@
 // ccvfh-eval classify and compare on generated Gaussian blobs.
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -49,6 +53,31 @@ TEST_F(CcvfhEvalClassify, WritesPredictionsMetricsTableAndImage) {
   EXPECT_NE(md.find("Color-CVFH Recall"), std::string::npos) << md;
   EXPECT_NE(md.find("| Lime vs. all | - | - | - | - | - | - | - | - | 14.76% |"), std::string::npos) << md;
   EXPECT_TRUE(std::filesystem::exists(dir / "cmp/comparison.csv"));
+}
+
+// The cache beside the model (learn/svm_model_cache.hpp) is all classify reads of it: without the
+// module that parses model.yml (libccvfh_learn_opencv.so), a model with its cache still
+// classifies, to the same predictions as the text; one without it is one line and exit 2.
+TEST_F(CcvfhEvalClassify, AModelWithItsCacheNeedsNoOpenCvModule) {
+  io::FeatureTable unlabelled = learn::testing::blobs(3, 10, 6, 8.0, 2);
+  for (auto& l : unlabelled.labels) l.clear();  // predictions only: no confusion matrix to draw
+  io::writeFeatureTable(dir / "rows.csv", unlabelled);
+  const std::string args = "classify -q --model " + q(dir / "model.yml") + " " + q(dir / "rows.csv") + " --output ";
+  ASSERT_TRUE(std::filesystem::exists(dir / "model.yml.cbor"));
+  std::filesystem::create_directories(dir / "no-modules");
+  ::setenv("CCVFH_MODULE_DIR", (dir / "no-modules").c_str(), 1);
+  const auto cached = runTool("ccvfh-eval", args + q(dir / "cached"));
+  ASSERT_EQ(cached.exit_code, 0) << cached.err;
+  std::filesystem::remove(dir / "model.yml.cbor");
+  const auto without = runTool("ccvfh-eval", args + q(dir / "without"));
+  EXPECT_EQ(without.exit_code, 2) << without.err;
+  EXPECT_NE(without.err.find("libccvfh_learn_opencv.so"), std::string::npos) << without.err;
+  EXPECT_EQ(std::count(without.err.begin(), without.err.end(), '\n'), 1) << without.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "without"));
+  ::setenv("CCVFH_MODULE_DIR", CCVFH_TOOL_DIR, 1);
+  const auto parsed = runTool("ccvfh-eval", args + q(dir / "parsed"));
+  ASSERT_EQ(parsed.exit_code, 0) << parsed.err;
+  EXPECT_EQ(test::readText(dir / "cached/predictions.csv"), test::readText(dir / "parsed/predictions.csv"));
 }
 
 TEST_F(CcvfhEvalClassify, RefusesFeaturesOfAnotherDescriptorWithExit2) {

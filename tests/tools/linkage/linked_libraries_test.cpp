@@ -56,16 +56,17 @@ TEST_P(LinkedLibraries, NoGdalAndNoMoreLibrariesThanTheBound) {
   if (b.tool == std::string("ccvfh-segment") || b.tool == std::string("ccvfh-describe")) {
     EXPECT_EQ(ldd.find("libopencv_"), std::string::npos) << b.tool << " links OpenCV\n" << ldd;
   }
-  // ccvfh-eval's drawing is a module too (evaluate/draw_module.hpp): classify needs core and ml only.
+  // ccvfh-eval's drawing is a module too (evaluate/draw_module.hpp), and so is the parse of a model
+  // without its cache (learn/model_reader_module.hpp): classify needs no OpenCV.
   if (b.tool == std::string("ccvfh-eval")) {
-    EXPECT_EQ(ldd.find("libopencv_imgproc"), std::string::npos) << b.tool << " links OpenCV imgproc\n" << ldd;
+    EXPECT_EQ(ldd.find("libopencv_"), std::string::npos) << b.tool << " links OpenCV\n" << ldd;
   }
   EXPECT_LE(lines(ldd), b.max_libraries) << b.tool << "\n" << ldd;
 }
 
 INSTANTIATE_TEST_SUITE_P(Tools, LinkedLibraries,
                          ::testing::Values(Bound{"ccvfh-segment", 16}, Bound{"ccvfh-describe", 16},
-                                           Bound{"ccvfh-train", 30}, Bound{"ccvfh-eval", 32},
+                                           Bound{"ccvfh-train", 30}, Bound{"ccvfh-eval", 15},
                                            Bound{"ccvfh-grasp", 12}, Bound{"ccvfh-synth", 15},
                                            Bound{"ccvfh-dataset", 15}),
                          [](const auto& info) {
