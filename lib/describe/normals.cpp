@@ -19,23 +19,27 @@ SurfaceNormals estimateNormals(const Surface& s, const std::vector<std::uint8_t>
     if (!active.empty() && !active[i]) continue;
     // Moments about the query point in double: no cancellation for clouds far from the origin.
     const Eigen::Vector3d p0 = s.points[i].cast<double>();
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     // The six distinct second moments: d_a * d_b == d_b * d_a exactly, so the lower triangle
-    // copied from the upper one is the same matrix, bit for bit, as summing all nine.
-    double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+    // copied from the upper one is the same matrix, bit for bit, as summing all nine. Every
+    // sum is a scalar of its own, not an Eigen::Vector3d: GCC packed two of the vector's three
+    // into one SSE register through the stack, and the reload stalled on the two stores behind
+    // it (a third of estimateNormals' perf samples). The additions are the same, in the same order.
+    double sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+    const double px = p0.x(), py = p0.y(), pz = p0.z();
     std::size_t count = 0;
     search.visit(i, [&](std::uint32_t, const Eigen::Vector3f& q) {
-      const Eigen::Vector3d d = q.cast<double>() - p0;
-      sum += d;
-      xx += d.x() * d.x(); xy += d.x() * d.y(); xz += d.x() * d.z();
-      yy += d.y() * d.y(); yz += d.y() * d.z(); zz += d.z() * d.z();
+      const double dx = static_cast<double>(q.x()) - px, dy = static_cast<double>(q.y()) - py,
+                   dz = static_cast<double>(q.z()) - pz;
+      sx += dx; sy += dy; sz += dz;
+      xx += dx * dx; xy += dx * dy; xz += dx * dz;
+      yy += dy * dy; yz += dy * dz; zz += dz * dz;
       ++count;
     });
     if (count < 3) continue;
     Eigen::Matrix3d sq;
     sq << xx, xy, xz, xy, yy, yz, xz, yz, zz;
     const double k = static_cast<double>(count);
-    const Eigen::Vector3d mean = sum / k;
+    const Eigen::Vector3d mean = Eigen::Vector3d(sx, sy, sz) / k;
     const Eigen::Matrix3d cov = sq / k - mean * mean.transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
     eig.computeDirect(cov);
