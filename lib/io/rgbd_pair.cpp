@@ -81,27 +81,26 @@ LoadedCloud loadRgbdPair(const fs::path& colour, const fs::path& depth_given, co
   out.camera = camera;
   out.cloud.reset(new Cloud);
   Cloud& c = *out.cloud;
-  c.resize(std::size_t{d.width} * d.height);
-  c.width = d.width;
-  c.height = d.height;
-  c.is_dense = false;
+  // Each point is constructed once, with its values: resize() default-constructed all of them
+  // first, a second pass over the 10 MB of a 640x480 frame (6 % of ccvfh-segment's perf samples
+  // on a Washington frame).
+  c.points.reserve(std::size_t{d.width} * d.height);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (std::uint32_t v = 0; v < d.height; ++v) {
     for (std::uint32_t u = 0; u < d.width; ++u) {
       const std::size_t i = std::size_t{v} * d.width + u;
-      pcl::PointXYZRGB& q = c[i];
-      q.r = rgb.bytes[3 * i];
-      q.g = rgb.bytes[3 * i + 1];
-      q.b = rgb.bytes[3 * i + 2];
+      float x = nan, y = nan, z = nan;
       const std::uint16_t raw = d.words[i];
-      if (raw == 0) {
-        q.x = q.y = q.z = nan;
-        continue;
+      if (raw != 0) {
+        camera.backProject(u, v, raw, x, y, z);
+        ++out.finite_points;
       }
-      camera.backProject(u, v, raw, q.x, q.y, q.z);
-      ++out.finite_points;
+      c.points.emplace_back(x, y, z, rgb.bytes[3 * i], rgb.bytes[3 * i + 1], rgb.bytes[3 * i + 2]);
     }
   }
+  c.width = d.width;
+  c.height = d.height;
+  c.is_dense = false;
   if (out.finite_points == 0)
     throw InputError(depth, "has no valid depth (every pixel is 0)", "check that this is the frame's depth image");
   return out;
