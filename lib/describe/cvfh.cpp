@@ -134,7 +134,7 @@ std::vector<std::vector<std::uint32_t>> smoothRegions(const Surface& s, const Su
     if (normals.finite(i) && normals.curvature[i] <= opt.curvature_threshold) { smooth[i] = 1; ++smooth_count; }
   std::vector<std::vector<std::uint32_t>> regions;
   if (smooth_count < opt.min_region_points) return regions;
-  SurfaceNormals rn = estimateNormals(s, smooth, opt.region_normal_radius, mode);
+  SurfaceNormals rn = estimateNormals(s, smooth, opt.region_normal_radius, mode, &normals);
   const NeighbourSearch search(s, smooth, opt.cluster_tolerance, mode);
   const float cos_eps = std::cos(opt.eps_angle);
   std::vector<std::uint8_t> done(n, 0);

@@ -8,13 +8,24 @@
 namespace ccvfh::describe {
 
 SurfaceNormals estimateNormals(const Surface& s, const std::vector<std::uint8_t>& active, float radius,
-                               NeighbourSearch::Mode mode) {
+                               NeighbourSearch::Mode mode, const SurfaceNormals* all) {
   const std::size_t n = s.points.size();
   const float nan = std::numeric_limits<float>::quiet_NaN();
   SurfaceNormals out;
   out.normal.assign(n, Eigen::Vector3f::Constant(nan));
   out.curvature.assign(n, nan);
   const NeighbourSearch search(s, active, radius, mode);
+  const bool pixels = search.mode() == NeighbourSearch::Mode::kPixel && !search.sharedPixels();
+  if (pixels && active.empty()) {
+    out.pixel_radius = radius;
+    out.neighbours.assign(n, 0);
+  }
+  // The active points' windows sample the same pixels as every point's, in the same order, and
+  // with no pixel shared each pixel holds the same point or none: a window holding as many
+  // neighbours as in `all` holds the same ones, and the eigen solver need not run again. CVFH's
+  // smooth regions re-estimate the normals of their points (Aldoma 2011): 17 k of the 38 k
+  // smooth points of Washington table_1_32's objects have only smooth neighbours.
+  const bool reuse = all && pixels && all->pixel_radius == radius && all->neighbours.size() == n;
   for (std::size_t i = 0; i < n; ++i) {
     if (!active.empty() && !active[i]) continue;
     // Moments about the query point in double: no cancellation for clouds far from the origin.
@@ -35,7 +46,13 @@ SurfaceNormals estimateNormals(const Surface& s, const std::vector<std::uint8_t>
       yy += dy * dy; yz += dy * dz; zz += dz * dz;
       ++count;
     });
+    if (!out.neighbours.empty()) out.neighbours[i] = static_cast<std::uint32_t>(count);
     if (count < 3) continue;
+    if (reuse && count == all->neighbours[i]) {
+      out.normal[i] = all->normal[i];
+      out.curvature[i] = all->curvature[i];
+      continue;
+    }
     Eigen::Matrix3d sq;
     sq << xx, xy, xz, xy, yy, yz, xz, yz, zz;
     const double k = static_cast<double>(count);

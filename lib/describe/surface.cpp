@@ -106,6 +106,7 @@ NeighbourSearch::NeighbourSearch(const Surface& s, const std::vector<std::uint8_
         if (!isActive(i) || s.pixel_x[i] < 0 || s.pixel_y[i] < 0) continue;
         auto& slot = image_[static_cast<std::size_t>(s.pixel_y[i] - py0_) * pw_ + (s.pixel_x[i] - px0_)];
         if (slot.index < 0) slot = {s.points[i], static_cast<std::int32_t>(i)};  // duplicate pixel: the first point wins
+        else shared_pixels_ = true;
       }
       return;
     }

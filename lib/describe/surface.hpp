@@ -70,6 +70,8 @@ class NeighbourSearch {
     else visitGrid(i, visit);
   }
   Mode mode() const { return mode_; }
+  // Pixel mode: whether two active points have one pixel (the first of them is searched).
+  bool sharedPixels() const { return shared_pixels_; }
 
  private:
   template <typename Visit>
@@ -96,6 +98,7 @@ class NeighbourSearch {
     std::int32_t index = -1;  // -1: empty pixel
   };
   std::vector<PixelCell> image_;
+  bool shared_pixels_ = false;
 };
 
 // The neighbour strategy for a surface: pixel when it has pixel coordinates and `allow_pixels`.

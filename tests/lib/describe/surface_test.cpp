@@ -95,5 +95,30 @@ TEST(Surface, NormalsOnAnOrganisedObjectAgreeWithExactOnes) {
   }
 }
 
+TEST(Surface, NormalsOfASubsetCopiedFromEveryPointsAreTheOnesEstimatedAgain) {
+  const io::LoadedCloud c = organisedSphere(570.34f, 640, 480, true);
+  const Surface s = finiteSurface(c);
+  const SurfaceNormals all = estimateNormals(s, {}, 0.02f, NeighbourSearch::Mode::kPixel);
+  ASSERT_EQ(all.pixel_radius, 0.02f);
+  // A subset with holes in it: some windows lose neighbours, the others keep all of theirs.
+  std::vector<std::uint8_t> active(s.points.size(), 0);
+  for (std::size_t i = 0; i < active.size(); ++i) active[i] = s.pixel_x[i] % 7 != 0;
+  const SurfaceNormals again = estimateNormals(s, active, 0.02f, NeighbourSearch::Mode::kPixel);
+  const SurfaceNormals copied = estimateNormals(s, active, 0.02f, NeighbourSearch::Mode::kPixel, &all);
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    ASSERT_EQ(again.finite(i), copied.finite(i)) << i;
+    if (!again.finite(i)) continue;
+    EXPECT_EQ(again.curvature[i], copied.curvature[i]) << i;
+    EXPECT_EQ(again.normal[i], copied.normal[i]) << i;
+  }
+  // Two points on one pixel, or the grid search: nothing to copy from.
+  Surface twice = s;
+  twice.points.push_back(s.points[0] * 1.01f);
+  twice.pixel_x.push_back(s.pixel_x[0]);
+  twice.pixel_y.push_back(s.pixel_y[0]);
+  EXPECT_EQ(estimateNormals(twice, {}, 0.02f, NeighbourSearch::Mode::kPixel).pixel_radius, 0.0f);
+  EXPECT_EQ(estimateNormals(s, {}, 0.02f, NeighbourSearch::Mode::kGrid).pixel_radius, 0.0f);
+}
+
 }  // namespace
 }  // namespace ccvfh::describe
