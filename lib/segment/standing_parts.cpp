@@ -98,10 +98,18 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
     }
   UnionFind uf(parts.size());
   const float up_cos = std::cos(15.0f * static_cast<float>(M_PI) / 180.0f);
+  // Once per part, not once per pair it touches: summed per pair, it was a third of this step's
+  // perf samples on a Washington frame.
+  std::vector<float> mean_depth(parts.size());
+  std::vector<char> depth_known(parts.size(), 0);
   auto meanDepth = [&](int k) {
-    double z = 0;
-    for (int i : parts[k]) z += cloud[i].z;
-    return static_cast<float>(z / static_cast<double>(parts[k].size()));
+    if (!depth_known[k]) {
+      double z = 0;
+      for (int i : parts[k]) z += cloud[i].z;
+      mean_depth[k] = static_cast<float>(z / static_cast<double>(parts[k].size()));
+      depth_known[k] = 1;
+    }
+    return mean_depth[k];
   };
   auto supports = [&](int carrier, float at) {  // up-facing pixels of `carrier` just under height `at`
     std::size_t n_up = 0;
