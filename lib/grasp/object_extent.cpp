@@ -17,15 +17,17 @@ constexpr std::size_t kMinPoints = 30;
 struct Side {                          // side points in plane coordinates
   std::vector<Eigen::Vector2d> q;
   std::vector<int> bin;
-  // The points of each bin, in their order in q: bin b's are order[start[b] .. start[b + 1]).
-  std::vector<std::size_t> order, start;
+  // The points of each bin, in their order in q: bin b's are grouped[start[b] .. start[b + 1]).
+  // Copies, not indices into q: the costs of a search read them hundreds of times, in sequence.
+  std::vector<Eigen::Vector2d> grouped;
+  std::vector<std::size_t> start;
   void groupByBin(int bins) {
     start.assign(static_cast<std::size_t>(bins) + 1, 0);
     for (int b : bin) ++start[static_cast<std::size_t>(b) + 1];
     for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
-    order.resize(q.size());
+    grouped.resize(q.size());
     std::vector<std::size_t> next(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < q.size(); ++i) order[next[static_cast<std::size_t>(bin[i])]++] = i;
+    for (std::size_t i = 0; i < q.size(); ++i) grouped[next[static_cast<std::size_t>(bin[i])]++] = q[i];
   }
 };
 
@@ -44,7 +46,7 @@ double revolutionCost(const Side& s, int bins, const Eigen::Vector2d& c, std::ve
     const std::size_t b0 = s.start[static_cast<std::size_t>(b)], b1 = s.start[static_cast<std::size_t>(b) + 1];
     if (b0 == b1) continue;
     scratch.resize(b1 - b0);
-    for (std::size_t i = b0; i < b1; ++i) scratch[i - b0] = (s.q[s.order[i]] - c).norm();
+    for (std::size_t i = b0; i < b1; ++i) scratch[i - b0] = (s.grouped[i] - c).norm();
     std::nth_element(scratch.begin(), scratch.begin() + static_cast<long>(scratch.size() / 2), scratch.end());
     const double r = scratch[scratch.size() / 2];
     if (radii) (*radii)[static_cast<std::size_t>(b)] = r;
@@ -62,6 +64,8 @@ double revolutionCost(const Side& s, int bins, const Eigen::Vector2d& c, std::ve
 const Side& everyKth(const Side& s, int bins, std::size_t about, Side& storage) {
   const std::size_t stride = s.q.size() / about;
   if (stride <= 1) return s;
+  storage.q.reserve(s.q.size() / stride + 1);
+  storage.bin.reserve(s.q.size() / stride + 1);
   for (std::size_t i = 0; i < s.q.size(); i += stride) storage.q.push_back(s.q[i]), storage.bin.push_back(s.bin[i]);
   storage.groupByBin(bins);
   return storage;
@@ -341,6 +345,9 @@ ObjectExtent estimateObjectExtent(const std::vector<Eigen::Vector3d>& points, co
   const int bins = std::max(1, static_cast<int>(std::ceil(x.height / kBin)));
   Side side;
   std::vector<Eigen::Vector2d> all;
+  all.reserve(points.size());
+  side.q.reserve(points.size());
+  side.bin.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector2d q(e1.dot(points[i]), e2.dot(points[i]));
     all.push_back(q);

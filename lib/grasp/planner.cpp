@@ -193,7 +193,8 @@ Solved searchGrasp(const SegmentedScene& scene, std::size_t k, const SceneGeomet
                    const RobotModel& robot, const PlanOptions& options, const PlacePose& place, const Joints& previous,
                    const std::string& previous_name, json& o) {
   const SegmentedObject& object = scene.objects[k];
-  const GraspScene gs = graspScene(scene, k, geometry, robot, options);
+  GraspScene gs = graspTarget(scene, k, geometry, robot, options);
+  bool has_obstacles = false;
   const ObjectExtent& x = gs.extent;
   std::vector<GraspCandidate> cands = graspCandidates(gs.grasp_point, Eigen::Vector3d::Zero(), gs, options.candidates);
   Solved best;
@@ -203,6 +204,14 @@ Solved searchGrasp(const SegmentedScene& scene, std::size_t k, const SceneGeomet
   for (std::size_t i = 0; i < cands.size(); ++i) {
     GraspCandidate& c = cands[i];
     checkCandidate(c, gs, robot.gripper, robot.approach_offset, options.candidates);
+    // The width, table and palm checks come before the obstacles' and do not read them, so a
+    // candidate they refuse is refused as with them; the first that passes them is checked again
+    // with the obstacles, gathered then. Too wide at every approach, an object never needs them.
+    if (c.status == "ok" && !has_obstacles) {
+      addObstacles(gs, scene, k, geometry, robot, options);
+      has_obstacles = true;
+      checkCandidate(c, gs, robot.gripper, robot.approach_offset, options.candidates);
+    }
     if (c.status == "ok" && chosen < 0) {
       const Eigen::Vector3d a = c.pose.linear().col(2);
       Eigen::Isometry3d pre = c.pose, lift = c.pose, place_pose = c.pose;

@@ -96,6 +96,12 @@ SceneGeometry sceneGeometry(const SegmentedScene& scene, const RobotModel& robot
 // point is the extent's centre or the visible centroid, as options.grasp_point says.
 GraspScene graspScene(const SegmentedScene& scene, std::size_t k, const SceneGeometry& geometry,
                       const RobotModel& robot, const PlanOptions& options);
+// The same in two steps: graspTarget without the obstacles, which addObstacles then gathers
+// (the search gathers them only for an object that some candidate's fingers fit).
+GraspScene graspTarget(const SegmentedScene& scene, std::size_t k, const SceneGeometry& geometry,
+                       const RobotModel& robot, const PlanOptions& options);
+void addObstacles(GraspScene& g, const SegmentedScene& scene, std::size_t k, const SceneGeometry& geometry,
+                  const RobotModel& robot, const PlanOptions& options);
 
 // Top-down grasp of one object in the base frame.
 struct GraspFrame {

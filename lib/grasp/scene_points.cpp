@@ -150,20 +150,37 @@ SceneGeometry sceneGeometry(const SegmentedScene& scene, const RobotModel& robot
   return g;
 }
 
-GraspScene graspScene(const SegmentedScene& scene, std::size_t k, const SceneGeometry& geometry,
-                      const RobotModel& robot, const PlanOptions& options) {
+GraspScene graspTarget(const SegmentedScene& scene, std::size_t k, const SceneGeometry& geometry,
+                       const RobotModel& robot, const PlanOptions& options) {
   const SegmentedObject& object = scene.objects[k];
-  const std::vector<ObjectExtent>& extents = geometry.extents;
   GraspScene g;
   const Eigen::Isometry3d& T = robot.camera_to_base;
+  g.target.reserve(object.cloud_points.size());
   for (const auto& p : object.cloud_points) g.target.push_back(T * p);
-  g.extent = extents[k];
+  g.extent = geometry.extents[k];
   g.up = g.extent.up;
   g.plane_offset = g.extent.plane_offset;
   g.grasp_point = options.grasp_point == "visible-centroid" ? T * object.centroid : g.extent.centre;
+  return g;
+}
+
+void addObstacles(GraspScene& g, const SegmentedScene& scene, std::size_t k, const SceneGeometry& geometry,
+                  const RobotModel& robot, const PlanOptions& options) {
+  const SegmentedObject& object = scene.objects[k];
+  const std::vector<ObjectExtent>& extents = geometry.extents;
   const Gripper& gr = robot.gripper;
   const double reach = robot.approach_offset + gr.finger_length + gr.palm.z() + gr.palm.norm() + gr.max_opening +
                        options.candidates.collision_margin;
+  std::vector<const std::vector<Eigen::Vector3d>*> solids;
+  for (std::size_t j = 0; j < scene.objects.size(); ++j)
+    if (j != k && (extents[j].centre - g.grasp_point).norm() < reach + 0.3) solids.push_back(&geometry.solid_samples[j]);
+  // Room for every candidate at once: grown by push_back, the copies of a frame's 100k points
+  // and their fresh pages had been a fifth of planning (perf samples on a table_1 frame); the
+  // pages of the unused tail are never touched.
+  std::size_t most = geometry.points.size();
+  for (const auto* s : solids) most += s->size();
+  g.obstacles.clear();
+  g.obstacles.reserve(most);
   auto add = [&](const Eigen::Vector3d& p) {
     if ((p - g.grasp_point).norm() > reach) return;
     if (g.up.dot(p) + g.plane_offset <= options.candidates.table_band) return;
@@ -179,9 +196,14 @@ GraspScene graspScene(const SegmentedScene& scene, std::size_t k, const SceneGeo
   }
   // The other objects' hidden backs: their fitted solids, sampled. The camera sees a neighbour's
   // front only; the fingers may pass behind it.
-  for (std::size_t j = 0; j < scene.objects.size(); ++j)
-    if (j != k && (extents[j].centre - g.grasp_point).norm() < reach + 0.3)
-      for (const auto& p : geometry.solid_samples[j]) add(p);
+  for (const auto* s : solids)
+    for (const auto& p : *s) add(p);
+}
+
+GraspScene graspScene(const SegmentedScene& scene, std::size_t k, const SceneGeometry& geometry,
+                      const RobotModel& robot, const PlanOptions& options) {
+  GraspScene g = graspTarget(scene, k, geometry, robot, options);
+  addObstacles(g, scene, k, geometry, robot, options);
   return g;
 }
 
