@@ -33,24 +33,94 @@ struct Side {                          // side points in plane coordinates
 
 constexpr double kTruncate = 0.01;  // m: residuals are capped here, so that a handle or a stray point weighs little
 
+// What revolutionCost reuses between calls: the distances of the points in bin order, their
+// buckets and one bin's counts of them, a lower bound of the residuals of bins b.. on, and one
+// bin's distances as the median's selection leaves them.
+struct CostBuffers {
+  std::vector<double> dist, rest, select;
+  std::vector<int> bucket, count;
+};
+
+constexpr int kBuckets = 16;  // per kTruncate: the bound's buckets of distance
+
+// A lower bound of the truncated residuals of the distances d[b0 .. b1) from their median, without
+// finding it: their buckets of kTruncate / kBuckets grow with the distance (truncation is floor for
+// distances), so the median's bucket is where the counts pass half of them, and a distance k
+// buckets from it is more than k - 1 buckets from the median.
+double residualBound(CostBuffers& buf, std::size_t b0, std::size_t b1) {
+  constexpr double per_metre = kBuckets / kTruncate, width = kTruncate / kBuckets;
+  int lo = 0, hi = 0;
+  buf.bucket.resize(b1 - b0);
+  for (std::size_t i = b0; i < b1; ++i) {
+    const int k = static_cast<int>(buf.dist[i] * per_metre);
+    buf.bucket[i - b0] = k;
+    lo = i == b0 ? k : std::min(lo, k), hi = i == b0 ? k : std::max(hi, k);
+  }
+  if (hi - lo > (1 << 16)) return 0;  // a cloud metres wide: not worth the counts
+  buf.count.assign(static_cast<std::size_t>(hi - lo) + 1, 0);
+  for (int k : buf.bucket) ++buf.count[static_cast<std::size_t>(k - lo)];
+  const std::size_t half = (b1 - b0) / 2;
+  std::size_t below = 0, median = 0;
+  while (below + static_cast<std::size_t>(buf.count[median]) <= half) below += static_cast<std::size_t>(buf.count[median++]);
+  // Those k = 2 .. kBuckets buckets away weigh (k - 1) buckets, less than kTruncate; the rest
+  // kTruncate each.
+  std::size_t near = 0;
+  double bound = 0;
+  const std::size_t first = median > kBuckets ? median - kBuckets : 0;
+  const std::size_t last = std::min(buf.count.size() - 1, median + kBuckets);
+  for (std::size_t k = first; k <= last; ++k) {
+    const std::size_t away = k > median ? k - median : median - k;
+    near += static_cast<std::size_t>(buf.count[k]);
+    if (away > 1) bound += buf.count[k] * (static_cast<double>(away - 1) * width);
+  }
+  return bound + static_cast<double>(b1 - b0 - near) * kTruncate;
+}
+
 // Per-bin radius (median distance from c) and the mean truncated residual of the side points.
 // A search only needs to know that a centre is worse than its best so far: the sum only grows, so
 // it stops once it exceeds `give_up` (the mean), and the result is then some value > give_up.
-// `scratch` is reused between calls; the bins' distances are in the same order as the points.
-double revolutionCost(const Side& s, int bins, const Eigen::Vector2d& c, std::vector<double>& scratch,
+// Each bin's residuals are summed in the order its median's selection leaves its distances.
+double revolutionCost(const Side& s, int bins, const Eigen::Vector2d& c, CostBuffers& buf,
                       std::vector<double>* radii = nullptr, double give_up = 1e300) {
   double cost = 0;
   const double n = static_cast<double>(s.q.size());
   if (radii) radii->assign(static_cast<std::size_t>(bins), -1);
+  buf.dist.resize(s.grouped.size());
+  auto distances = [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t i = b0; i < b1; ++i) buf.dist[i] = (s.grouped[i] - c).norm();
+  };
+  // Most centres of a search give up, and the medians' selection was most of their time (perf
+  // samples on a table_1 frame): the bound lets them give up before it, most of them before the
+  // distances of all bins. The sum of the exact bins so far and of the bound of the rest is at
+  // most the cost's; the factor 1 - 1e-9 is far more than the rounding of sums of fewer than 10^6
+  // terms (some 10^-10) and of the buckets, so a centre given up on by the bound is one the exact
+  // sum gives up on or ends above give_up.
+  const bool bounded = give_up < 1e300;
+  if (bounded) {
+    buf.rest.assign(static_cast<std::size_t>(bins) + 1, 0);
+    double bound = 0;
+    for (int b = 0; b < bins; ++b) {
+      const std::size_t b0 = s.start[static_cast<std::size_t>(b)], b1 = s.start[static_cast<std::size_t>(b) + 1];
+      distances(b0, b1);
+      buf.rest[static_cast<std::size_t>(b)] = b0 < b1 ? residualBound(buf, b0, b1) : 0;
+      bound += buf.rest[static_cast<std::size_t>(b)];
+      if (bound * (1 - 1e-9) > give_up * n) return std::nextafter(give_up, HUGE_VAL);
+    }
+    for (int b = bins - 1; b >= 0; --b) buf.rest[static_cast<std::size_t>(b)] += buf.rest[static_cast<std::size_t>(b) + 1];
+  } else {
+    distances(0, s.grouped.size());
+  }
   for (int b = 0; b < bins; ++b) {
     const std::size_t b0 = s.start[static_cast<std::size_t>(b)], b1 = s.start[static_cast<std::size_t>(b) + 1];
     if (b0 == b1) continue;
-    scratch.resize(b1 - b0);
-    for (std::size_t i = b0; i < b1; ++i) scratch[i - b0] = (s.grouped[i] - c).norm();
-    std::nth_element(scratch.begin(), scratch.begin() + static_cast<long>(scratch.size() / 2), scratch.end());
-    const double r = scratch[scratch.size() / 2];
+    if (bounded && (cost + buf.rest[static_cast<std::size_t>(b)]) * (1 - 1e-9) > give_up * n)
+      return std::nextafter(give_up, HUGE_VAL);
+    std::vector<double>& d = buf.select;
+    d.assign(buf.dist.begin() + static_cast<long>(b0), buf.dist.begin() + static_cast<long>(b1));
+    std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+    const double r = d[d.size() / 2];
     if (radii) (*radii)[static_cast<std::size_t>(b)] = r;
-    for (double x : scratch) cost += std::min(std::abs(x - r), kTruncate);
+    for (double x : d) cost += std::min(std::abs(x - r), kTruncate);
     if (cost / n > give_up) return cost / n;
   }
   return cost / n;
@@ -75,7 +145,7 @@ const Side& everyKth(const Side& s, int bins, std::size_t about, Side& storage) 
 // order. The cells are visited from the middle out: the axis is near the visible centroid, so the
 // best cost comes early and most of the far cells give up after a few bins.
 Eigen::Vector2d gridMinimum(const Side& pts, int bins, const Eigen::Vector2d& centre, double half, double step,
-                            std::vector<double>& scratch, double& best_cost) {
+                            CostBuffers& scratch, double& best_cost) {
   const int n = static_cast<int>(std::round(half / step)), side = 2 * n + 1;
   std::vector<int> cells(static_cast<std::size_t>(side * side));
   for (int k = 0; k < side * side; ++k) cells[static_cast<std::size_t>(k)] = k;
@@ -101,7 +171,7 @@ Eigen::Vector2d gridMinimum(const Side& pts, int bins, const Eigen::Vector2d& ce
 // window's). Neighbours are compared in row order, ties to the first; a cell that gave up is
 // worse than the best so far and is never revisited.
 Eigen::Vector2d descend(const Side& pts, int bins, const Eigen::Vector2d& centre, double half, double step,
-                        std::vector<double>& scratch) {
+                        CostBuffers& scratch) {
   const int n = static_cast<int>(std::round(half / step)), side = 2 * n + 1;
   std::vector<double> cost(static_cast<std::size_t>(side * side), -1);
   int at_u = 0, at_v = 0;
@@ -127,7 +197,7 @@ Eigen::Vector2d descend(const Side& pts, int bins, const Eigen::Vector2d& centre
   return centre + step * Eigen::Vector2d(at_u, at_v);
 }
 
-Eigen::Vector2d searchAxis(const Side& s, int bins, std::vector<double>& scratch) {
+Eigen::Vector2d searchAxis(const Side& s, int bins, CostBuffers& scratch) {
   // The coarse passes (10 mm over +-10 cm, then 5 mm over +-1 cm) on every k-th point (k = n / 400:
   // 400 to 800 of them): they only have to land in the basin of the truncated cost, which is about
   // 2 cm wide (the residuals grow by half the offset until the 1 cm cap). The fine descent likewise
@@ -364,7 +434,8 @@ ObjectExtent estimateObjectExtent(const std::vector<Eigen::Vector3d>& points, co
 
   // Revolution: the axis by search, then least squares on the points near the surface it
   // gives (3 robust sigmas, at least 4 mm: not the handle), kept only if it stays close.
-  std::vector<double> r, scratch;
+  std::vector<double> r;
+  CostBuffers scratch;
   side.groupByBin(bins);
   const Eigen::Vector2d axis = searchAxis(side, bins, scratch);
   const double rev_cost = revolutionCost(side, bins, axis, scratch, &r);
