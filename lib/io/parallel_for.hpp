@@ -40,13 +40,13 @@ inline void parallelFor(std::size_t n, int jobs, const std::function<void(std::s
       if (progress) progress(done, n);
     }
   };
-  if (threads <= 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+  // The calling thread is one of the workers: its allocations reuse what the caller freed, where a
+  // new thread's start in an arena of fresh pages (page faults were a tenth of ccvfh-grasp's time
+  // with two threads on a table_1 frame).
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
 }
 
