@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <exception>
+#include <future>
 #include <unordered_map>
 
 #include "grasp/planner.hpp"
@@ -52,7 +54,23 @@ void loadScenePoints(SegmentedScene& scene, const std::string& cloud) {
   lo.colour = false;
   if (cloud.empty() && !scene.depth_image.empty()) lo.depth = scene.depth_image;
   if (!scene.camera.is_null()) lo.camera = io::cameraFromJson(scene.camera, scene.segments_file);
-  const io::LoadedCloud lc = io::loadCloud(path, lo);
+  // The scene (a depth image to decode, most of the time) loads on a second thread while the
+  // objects' clouds load here: neither needs the other until the points are matched below. Its
+  // error, if any, is still the one reported first.
+  std::future<io::LoadedCloud> scene_cloud = std::async(std::launch::async, [&path, &lo] { return io::loadCloud(path, lo); });
+  std::vector<io::LoadedCloud> object_clouds;
+  std::exception_ptr object_error;
+  try {
+    for (const SegmentedObject& o : scene.objects) {
+      if (o.file.empty()) throw io::InputError(scene.segments_file, "object " + std::to_string(o.id) + " has no \"file\"",
+                                               "planning needs each object's cloud (ccvfh-segment writes it)");
+      object_clouds.push_back(io::loadCloud(scene.segments_file.parent_path() / o.file));
+    }
+  } catch (...) {
+    object_error = std::current_exception();
+  }
+  const io::LoadedCloud lc = scene_cloud.get();
+  if (object_error) std::rethrow_exception(object_error);
   scene.cloud = path.string();
   scene.scene_points.clear();
   // An object cut from an organised scene is the crop of its pixel box (ccvfh-segment), so its
@@ -79,11 +97,10 @@ void loadScenePoints(SegmentedScene& scene, const std::string& cloud) {
     return it == index.end() ? -1 : static_cast<long>(it->second);
   };
   scene.owner.assign(scene.scene_points.size(), 0);
-  for (SegmentedObject& o : scene.objects) {
-    if (o.file.empty()) throw io::InputError(scene.segments_file, "object " + std::to_string(o.id) + " has no \"file\"",
-                                             "planning needs each object's cloud (ccvfh-segment writes it)");
+  for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+    SegmentedObject& o = scene.objects[k];
     const fs::path file = scene.segments_file.parent_path() / o.file;
-    const io::LoadedCloud oc = io::loadCloud(file);
+    const io::LoadedCloud& oc = object_clouds[k];
     const auto& [bx, by, bw, bh] = o.pixel_box;
     const bool crop = organised && bw > 0 && oc.cloud->width == static_cast<std::uint32_t>(bw) &&
                       oc.cloud->height == static_cast<std::uint32_t>(bh) &&
