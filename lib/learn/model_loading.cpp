@@ -1,8 +1,10 @@
 // loadClassifier: the checks every model file gets, then its cache or, without a sound one,
 // OpenCV's parse of the text in the module libccvfh_learn_opencv.so (model_reader_module.hpp), so
 // that a classify with a cache loads no OpenCV at all.
+#include <algorithm>
 #include <optional>
 
+#include "io/content_hash.hpp"
 #include "io/input_error.hpp"
 #include "io/mapped_file.hpp"
 #include "learn/model_reader_module.hpp"
@@ -54,27 +56,39 @@ SvmClassifier readClassifierFile(const fs::path& path) {
 // Returns the FNV-1a of the whole text, which shares all but its last few bytes with the checksum's.
 std::uint64_t checkModelChecksum(std::string_view text, const fs::path& path) {
   const std::string redo = "the model file is damaged or was edited; re-train it with ccvfh-train";
-  // A branch-free pass first (the compiler vectorises it); the byte is looked for only when there is one.
   auto control = [](char ch) {
     const auto c = static_cast<unsigned char>(ch);
     return c < 0x20 && c != '\n' && c != '\r' && c != '\t';
   };
-  bool any = false;
-  for (const char ch : text) any |= control(ch);
-  if (any) {
+  auto refuseControl = [&] {
     const auto c = static_cast<unsigned char>(*std::find_if(text.begin(), text.end(), control));
     throw io::InputError(path, "is not a text file (control byte " + std::to_string(c) + ")", redo);
-  }
+  };
+  // FNV-1a (io/content_hash.hpp) and, in the same pass, whether a control byte occurs: the
+  // multiply's latency bounds the loop, so the test is free; as a pass of its own it had been a
+  // tenth of classify's CPU on a frame.
+  bool any = false;
+  auto hashNoting = [&](std::size_t from, std::size_t to, std::uint64_t h) {
+    for (std::size_t i = from; i < to; ++i) {
+      any |= control(text[i]);
+      h = (h ^ static_cast<unsigned char>(text[i])) * 1099511628211ull;
+    }
+    return h;
+  };
   const std::size_t key = text.rfind(kChecksumKey);
   const std::size_t value = key == std::string::npos ? key : text.find(kChecksumPrefix, key);
   if (value == std::string::npos || value - key > kChecksumKey.size() + 8 ||
-      value + kChecksumPrefix.size() + kChecksumPlaceholder.size() > text.size())
+      value + kChecksumPrefix.size() + kChecksumPlaceholder.size() > text.size()) {
+    if (std::any_of(text.begin(), text.end(), control)) refuseControl();
     throw io::InputError(path, "has no ccvfh/" + kChecksumKey + " (not written by this ccvfh-train, or damaged)", redo);
+  }
   // The hash of the text with the stored digits read as the placeholder, in three pieces.
   const std::size_t digits = value + kChecksumPrefix.size(), after = digits + kChecksumPlaceholder.size();
-  const std::uint64_t prefix = io::fnv1a64(text.data(), digits);
+  const std::uint64_t prefix = hashNoting(0, digits, io::kFnv1a64Basis);
   std::uint64_t h = io::fnv1a64(kChecksumPlaceholder.data(), kChecksumPlaceholder.size(), prefix);
-  h = io::fnv1a64(text.data() + after, text.size() - after, h);
+  h = hashNoting(after, text.size(), h);
+  for (std::size_t i = digits; i < after; ++i) any |= control(text[i]);
+  if (any) refuseControl();
   if (text.compare(digits, kChecksumPlaceholder.size(), io::hex64(h)) != 0)
     throw io::InputError(path, "does not match its checksum (ccvfh/" + kChecksumKey + ")", redo);
   return io::fnv1a64(text.data() + digits, text.size() - digits, prefix);
