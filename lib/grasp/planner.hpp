@@ -82,11 +82,13 @@ void loadScenePoints(SegmentedScene& scene, const std::string& cloud = "");
 // result does not depend on it.
 struct SceneGeometry {
   std::vector<ObjectExtent> extents;
-  std::vector<Eigen::Vector3d> points;
-  // Each point's height above the support plane along `up` (as ObjectExtent::heightOf computes
-  // it), so that the checks of each object drop the table without a pass over the points' coordinates.
+  // The scene's points are taken to the base frame, and their heights above the support plane
+  // along `up` measured (as ObjectExtent::heightOf does), as each object's obstacles are
+  // gathered: stored for the whole frame, they were 10 MB of fresh pages, whose zeroing had cost
+  // more than the arithmetic.
+  Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  std::vector<double> heights;
+  double offset = 0;  // the height of a base-frame point q is up . q + offset
   std::vector<std::vector<Eigen::Vector3d>> solid_samples;
 };
 SceneGeometry sceneGeometry(const SegmentedScene& scene, const RobotModel& robot, int jobs = 0);

@@ -156,14 +156,9 @@ SceneGeometry sceneGeometry(const SegmentedScene& scene, const RobotModel& robot
       },
       nullptr);
   const double norm = plane_b.head<3>().norm();
+  g.camera_to_base = T;
   g.up = plane_b.head<3>() / norm;
-  const double offset = plane_b[3] / norm;
-  g.points.reserve(scene.scene_points.size());
-  g.heights.reserve(scene.scene_points.size());
-  for (const auto& p : scene.scene_points) {
-    g.points.push_back(T * p);
-    g.heights.push_back(g.up.dot(g.points.back()) + offset);
-  }
+  g.offset = plane_b[3] / norm;
   return g;
 }
 
@@ -194,7 +189,7 @@ void addObstacles(GraspScene& g, const SegmentedScene& scene, std::size_t k, con
   // Room for every candidate at once: grown by push_back, the copies of a frame's 100k points
   // and their fresh pages had been a fifth of planning (perf samples on a table_1 frame); the
   // pages of the unused tail are never touched.
-  std::size_t most = geometry.points.size();
+  std::size_t most = scene.scene_points.size();
   for (const auto* s : solids) most += s->size();
   g.obstacles.clear();
   g.obstacles.reserve(most);
@@ -207,9 +202,12 @@ void addObstacles(GraspScene& g, const SegmentedScene& scene, std::size_t k, con
   // heights then serve with their sign (negation is exact), else each point is measured.
   const double sign = g.up == geometry.up ? 1 : g.up == -geometry.up ? -1 : 0;
   const double band = options.candidates.table_band;
-  for (std::size_t i = 0; i < geometry.points.size(); ++i) {
-    if (scene.owner[i] == object.id || (sign != 0 && sign * geometry.heights[i] <= band)) continue;
-    add(geometry.points[i]);
+  const Eigen::Isometry3d& T = geometry.camera_to_base;
+  for (std::size_t i = 0; i < scene.scene_points.size(); ++i) {
+    if (scene.owner[i] == object.id) continue;
+    const Eigen::Vector3d q = T * scene.scene_points[i];
+    if (sign != 0 && sign * (geometry.up.dot(q) + geometry.offset) <= band) continue;
+    add(q);
   }
   // The other objects' hidden backs: their fitted solids, sampled. The camera sees a neighbour's
   // front only; the fingers may pass behind it.
