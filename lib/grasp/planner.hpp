@@ -60,10 +60,11 @@ struct SegmentedScene {
   std::string depth_image;                      // segments.json input.depth_image (RGB-D input)
   nlohmann::json camera;                        // segments.json input.camera (its intrinsics), or null
   // loadScenePoints: the scene cloud's finite points (camera frame) and, per point, the id of
-  // the object whose cloud holds it (0: none).
+  // the object whose cloud holds it (0: none). The points keep the cloud's floats, which convert
+  // to double exactly where they are used: a frame's 300k points are 3 MB less of fresh pages.
   std::string cloud;
   bool has_points = false;
-  std::vector<Eigen::Vector3d> scene_points;
+  std::vector<Eigen::Vector3f> scene_points;
   std::vector<int> owner;
 };
 

@@ -90,8 +90,8 @@ void loadScenePoints(SegmentedScene& scene, const std::string& cloud) {
   auto byCoordinates = [&](float x, float y, float z) -> long {
     if (index.empty())
       for (std::size_t i = 0; i < scene.scene_points.size(); ++i) {
-        const Eigen::Vector3d& q = scene.scene_points[i];
-        index.emplace(keyOf(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z())), i);
+        const Eigen::Vector3f& q = scene.scene_points[i];
+        index.emplace(keyOf(q.x(), q.y(), q.z()), i);
       }
     const auto it = index.find(keyOf(x, y, z));
     return it == index.end() ? -1 : static_cast<long>(it->second);
@@ -118,7 +118,7 @@ void loadScenePoints(SegmentedScene& scene, const std::string& cloud) {
         const std::size_t w = static_cast<std::size_t>(bw);
         const std::size_t u = static_cast<std::size_t>(bx) + i % w, v = static_cast<std::size_t>(by) + i / w;
         at = at_pixel[v * W + u];
-        if (at >= 0 && scene.scene_points[at] != o.cloud_points.back()) at = -1;
+        if (at >= 0 && scene.scene_points[at].cast<double>() != o.cloud_points.back()) at = -1;
       }
       if (at < 0) at = byCoordinates(p.x, p.y, p.z);
       if (at >= 0 && scene.owner[at] == 0) scene.owner[at] = o.id, ++matched;
@@ -205,7 +205,7 @@ void addObstacles(GraspScene& g, const SegmentedScene& scene, std::size_t k, con
   const Eigen::Isometry3d& T = geometry.camera_to_base;
   for (std::size_t i = 0; i < scene.scene_points.size(); ++i) {
     if (scene.owner[i] == object.id) continue;
-    const Eigen::Vector3d q = T * scene.scene_points[i];
+    const Eigen::Vector3d q = T * scene.scene_points[i].cast<double>();
     if (sign != 0 && sign * (geometry.up.dot(q) + geometry.offset) <= band) continue;
     add(q);
   }

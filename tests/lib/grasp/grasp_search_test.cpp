@@ -117,11 +117,11 @@ Built build(const std::vector<std::vector<Eigen::Vector3d>>& objects) {
     for (const auto& p : objects[k]) o.centroid += p;
     o.centroid /= static_cast<double>(objects[k].size());
     b.scene.objects.push_back(o);
-    for (const auto& p : objects[k]) b.scene.scene_points.push_back(p), b.scene.owner.push_back(o.id);
+    for (const auto& p : objects[k]) b.scene.scene_points.push_back(p.cast<float>()), b.scene.owner.push_back(o.id);
   }
   // The table itself, around the objects.
   for (double x = 0.2; x <= 0.8; x += 0.01)
-    for (double y = -0.3; y <= 0.3; y += 0.01) b.scene.scene_points.emplace_back(x, y, 0.001), b.scene.owner.push_back(0);
+    for (double y = -0.3; y <= 0.3; y += 0.01) b.scene.scene_points.emplace_back(Eigen::Vector3d(x, y, 0.001).cast<float>()), b.scene.owner.push_back(0);
   return b;
 }
 
