@@ -51,6 +51,15 @@ void adviseHugePageHeap() {
 
 }  // namespace
 
+void shareOneMallocArena() {
+  // A thread's own arena is fresh mmap'd memory, outside the heap's huge pages, so a frame decoded
+  // or a cloud built on a helper thread faulted in 4 kB at a time (ccvfh-grasp with its scene
+  // loaded beside the objects: 53 to 82 ms wall). Only for one frame: threads that each work
+  // through frames of a batch allocate side by side, and sharing one arena made ccvfh-segment
+  // --jobs 2 over 150 scenes 10 % slower (640 to 710 ms).
+  mallopt(M_ARENA_MAX, 1);
+}
+
 double elapsedSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - g_start).count();
 }
@@ -69,11 +78,6 @@ int runTool(CLI::App& app, int argc, char** argv, const std::function<int()>& bo
   // faults. Kept in the heap (up to glibc's 32 MB maximum), a freed buffer serves the next one.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
-  // One arena for every thread: a thread's own arena is fresh mmap'd memory, outside the huge
-  // pages below, so a frame decoded or a cloud built on a second thread faulted in 4 kB at a time
-  // (ccvfh-grasp with its scene loaded beside the objects: 53 to 82 ms wall). The lock it shares
-  // is taken a few thousand times per frame, not per point.
-  mallopt(M_ARENA_MAX, 1);
   adviseHugePageHeap();
   const std::string name = app.get_name();
   try {

@@ -17,6 +17,10 @@ void addCommonOptions(CLI::App& app);
 int runTool(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
 // Seconds since `runTool` started, for PCL-tools-style "done in 1.23 s" lines.
+// For a tool that works on one frame with helper threads: every thread allocates from the main
+// heap (and its huge pages). Call before any thread is started.
+void shareOneMallocArena();
+
 double elapsedSeconds();
 
 // True when -q/--quiet was given: progress bars stay silent.
