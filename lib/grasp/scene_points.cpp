@@ -156,7 +156,6 @@ SceneGeometry sceneGeometry(const SegmentedScene& scene, const RobotModel& robot
       },
       nullptr);
   const double norm = plane_b.head<3>().norm();
-  g.camera_to_base = T;
   g.up = plane_b.head<3>() / norm;
   g.offset = plane_b[3] / norm;
   return g;
@@ -202,7 +201,7 @@ void addObstacles(GraspScene& g, const SegmentedScene& scene, std::size_t k, con
   // heights then serve with their sign (negation is exact), else each point is measured.
   const double sign = g.up == geometry.up ? 1 : g.up == -geometry.up ? -1 : 0;
   const double band = options.candidates.table_band;
-  const Eigen::Isometry3d& T = geometry.camera_to_base;
+  const Eigen::Isometry3d& T = robot.camera_to_base;
   for (std::size_t i = 0; i < scene.scene_points.size(); ++i) {
     if (scene.owner[i] == object.id) continue;
     const Eigen::Vector3d q = T * scene.scene_points[i].cast<double>();

@@ -8,7 +8,7 @@ std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t h) {
   const auto* p = static_cast<const unsigned char*>(data);
   for (std::size_t i = 0; i < size; ++i) {
     h ^= p[i];
-    h *= 1099511628211ull;
+    h *= kFnv1a64Prime;
   }
   return h;
 }

@@ -9,6 +9,7 @@
 namespace ccvfh::io {
 
 inline constexpr std::uint64_t kFnv1a64Basis = 14695981039346656037ull;
+inline constexpr std::uint64_t kFnv1a64Prime = 1099511628211ull;
 
 std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t h = kFnv1a64Basis);
 

@@ -40,8 +40,8 @@ inline void parallelFor(std::size_t n, int jobs, const std::function<void(std::s
       if (progress) progress(done, n);
     }
   };
-  // The calling thread is one of the workers: its allocations reuse what the caller freed, where a
-  // new thread's start in an arena of fresh pages (page faults were a tenth of ccvfh-grasp's time
+  // The calling thread is one of the workers: its allocations reuse what the caller freed, where
+  // a new thread starts in an arena of fresh pages (page faults were a tenth of ccvfh-grasp's time
   // with two threads on a table_1 frame).
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);

@@ -28,6 +28,7 @@ std::optional<SvmClassifier> readCache(const fs::path& path, std::uint64_t size,
     return std::nullopt;
   }
 }
+
 SvmClassifier readClassifierFile(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw io::InputError(path, "does not exist", "train one with ccvfh-train");
@@ -51,8 +52,8 @@ SvmClassifier readClassifierFile(const fs::path& path) {
 // OpenCV 4.6's YAML/JSON parser trusts its input: fuzzing found NUL bytes and mangled
 // indentation that make it loop forever, besides gigabyte allocations and stray exceptions.
 // A model is a file ccvfh-train wrote, so any damage shows as a checksum mismatch, and the
-// damaged text never reaches OpenCV's parser. The node checks below remain for files whose
-// checksum was forged by hand.
+// damaged text never reaches OpenCV's parser. The node checks of svm_model_reader.cpp remain
+// for files whose checksum was forged by hand.
 // Returns the FNV-1a of the whole text, which shares all but its last few bytes with the checksum's.
 std::uint64_t checkModelChecksum(std::string_view text, const fs::path& path) {
   const std::string redo = "the model file is damaged or was edited; re-train it with ccvfh-train";
@@ -71,7 +72,7 @@ std::uint64_t checkModelChecksum(std::string_view text, const fs::path& path) {
   auto hashNoting = [&](std::size_t from, std::size_t to, std::uint64_t h) {
     for (std::size_t i = from; i < to; ++i) {
       any |= control(text[i]);
-      h = (h ^ static_cast<unsigned char>(text[i])) * 1099511628211ull;
+      h = (h ^ static_cast<unsigned char>(text[i])) * io::kFnv1a64Prime;
     }
     return h;
   };
@@ -105,6 +106,5 @@ SvmClassifier loadClassifier(const fs::path& path) {
     throw io::InputError(path, std::string("is damaged (") + e.what() + ")", "re-train the model with ccvfh-train");
   }
 }
-
 
 }  // namespace ccvfh::learn
