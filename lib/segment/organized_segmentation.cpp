@@ -12,6 +12,7 @@
 //     small table or a turntable seen against the floor beyond it).
 #include <algorithm>
 #include <cmath>
+#include <future>
 
 #include "segment/methods.hpp"
 #include "segment/occlusion_merge.hpp"
@@ -36,7 +37,13 @@ Segmentation segmentOnSupport(const io::Cloud& cloud, const SegmentOptions& opt,
   seg.planes = removeSupport(cloud, opt, keep, &outline);
   if (!seg.planes.empty()) seg.support = seg.planes.front();
 
-  const NormalImage normals = computeNormals(cloud, opt.normal_window, keep, opt.normal_window + 1);
+  // The normals are computed on a thread of their own, the links read them a few rows behind: the
+  // two were a third of segmenting a Washington frame, one after the other on one core.
+  NormalImage normals;
+  NormalRows rows;
+  std::future<void> normals_job = std::async(std::launch::async, [&] {
+    computeNormals(cloud, opt.normal_window, keep, opt.normal_window + 1, normals, rows);
+  });
   LinkOptions lo;
   lo.cluster_tolerance = opt.cluster_tolerance;
   lo.concave_cos = std::cos(opt.concave_angle_deg * static_cast<float>(M_PI) / 180.0f);
@@ -44,7 +51,8 @@ Segmentation segmentOnSupport(const io::Cloud& cloud, const SegmentOptions& opt,
   lo.min_part = static_cast<std::size_t>(opt.min_cluster_size);
   if (seg.support) lo.support_normal = seg.support->coefficients.head<3>();
   std::vector<std::pair<int, int>> creases;
-  std::vector<std::vector<int>> parts = connectedParts(cloud, keep, normals, lo, &creases);
+  std::vector<std::vector<int>> parts = connectedParts(cloud, keep, normals, lo, &creases, &rows);
+  normals_job.get();
   if (seg.support)
     parts = rejoinStandingParts(cloud, std::move(parts), creases, seg.support->coefficients, kStandingHeight,
                                 &normals);

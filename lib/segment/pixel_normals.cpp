@@ -102,6 +102,18 @@ std::vector<char> nearWanted(const std::vector<char>& wanted, int w, int u0, int
 
 NormalImage computeNormals(const io::Cloud& cloud, int r, const std::vector<char>& wanted, int margin) {
   NormalImage ni;
+  NormalRows rows;
+  computeNormals(cloud, r, wanted, margin, ni, rows);
+  return ni;
+}
+
+void computeNormals(const io::Cloud& cloud, int r, const std::vector<char>& wanted, int margin, NormalImage& ni,
+                    NormalRows& rows) {
+  // Whatever happens, a reader waiting for a row is let go.
+  struct AllDone {
+    NormalRows& rows;
+    ~AllDone() { rows.publish(INT_MAX); }
+  } all_done{rows};
   ni.width = static_cast<int>(cloud.width);
   ni.height = static_cast<int>(cloud.height);
   const int w = ni.width, h = ni.height;
@@ -115,7 +127,7 @@ NormalImage computeNormals(const io::Cloud& cloud, int r, const std::vector<char
     bu0 = std::min(bu0, first); bu1 = std::max(bu1, last);
     bv0 = std::min(bv0, v); bv1 = v;
   }
-  if (bu1 < 0) return ni;
+  if (bu1 < 0) return;
   ni.u0 = std::max(0, bu0 - margin); ni.v0 = std::max(0, bv0 - margin);
   ni.u1 = std::min(w - 1, bu1 + margin); ni.v1 = std::min(h - 1, bv1 + margin);
   const int ww = ni.u1 - ni.u0 + 1, wh = ni.v1 - ni.v0 + 1;
@@ -126,6 +138,7 @@ NormalImage computeNormals(const io::Cloud& cloud, int r, const std::vector<char
   RollingIntegral in(cloud, std::max(0, ni.u0 - r), iv0, std::min(w - 1, ni.u1 + r), std::min(h - 1, ni.v1 + r),
                      2 * r + 3);
   const std::vector<char> near = nearWanted(wanted, w, ni.u0, ni.v0, ni.u1, ni.v1, margin);
+  rows.publish(ni.v0 - 1);  // the window is set; the rows above it hold no normal
   for (int v = ni.v0; v <= ni.v1; ++v) {
     in.advanceTo(v + r - iv0 + 1);  // the lowest table row this frame row reads
     const char* near_row = near.data() + static_cast<std::size_t>(v - ni.v0) * ww;
@@ -154,8 +167,8 @@ NormalImage computeNormals(const io::Cloud& cloud, int r, const std::vector<char
       ni.normal[k] = nrm.cast<float>();
       ni.valid_[k] = 1;
     }
+    rows.publish(v);
   }
-  return ni;
 }
 
 }  // namespace ccvfh::segment

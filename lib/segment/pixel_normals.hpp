@@ -1,6 +1,10 @@
 #pragma once
 // Per-pixel surface normals of an organised cloud, for the organised path's crease, stack and
 // occlusion tests.
+#include <atomic>
+#include <climits>
+#include <condition_variable>
+#include <mutex>
 #include <vector>
 
 #include <Eigen/Core>
@@ -41,6 +45,36 @@ struct NormalImage {
 // Normals are computed at the `wanted` pixels and at those at most `margin` pixels from one along
 // their row or column; every other pixel is not valid.
 NormalImage computeNormals(const io::Cloud& cloud, int half_window, const std::vector<char>& wanted, int margin);
+
+// How far computeNormals has come, for a reader on another thread: the rows of the frame up to
+// done() are final (and the image's window is set), the others may still be written. Every row
+// is final once computeNormals returns or throws.
+class NormalRows {
+ public:
+  int done() const { return done_.load(std::memory_order_acquire); }
+  void waitFor(int row) const {
+    if (done() >= row) return;
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return done() >= row; });
+  }
+  void publish(int row) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_.store(row, std::memory_order_release);
+    }
+    changed_.notify_all();
+  }
+
+ private:
+  std::atomic<int> done_{-1};
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+};
+
+// The same into `out`, row by row, each row published in `rows` as it is done (INT_MAX at the
+// end): a reader that needs only the rows above its own (connectedParts) runs beside it.
+void computeNormals(const io::Cloud& cloud, int half_window, const std::vector<char>& wanted, int margin,
+                    NormalImage& out, NormalRows& rows);
 
 
 }  // namespace ccvfh::segment

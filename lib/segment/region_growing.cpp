@@ -32,8 +32,10 @@ float linkTolerance(const LinkOptions& opt, float z) {
 
 std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::vector<char>& keep,
                                              const NormalImage& ni, const LinkOptions& opt,
-                                             std::vector<std::pair<int, int>>* creases) {
-  const int w = ni.width, h = ni.height;
+                                             std::vector<std::pair<int, int>>* creases,
+                                             const NormalRows* rows) {
+  // The frame's size from the cloud: `ni` may still be filled in (see `rows`).
+  const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
   const float kFacesUpCos = std::cos(15.0f * static_cast<float>(M_PI) / 180.0f);
   UnionFind uf(cloud.size());
   // Why the link whose normals are compared at (ua, va) and (ub, vb) is cut, if it is.
@@ -61,6 +63,7 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     else if (creases) creases->emplace_back(i, j);
   };
   for (int v = 0; v < h; ++v) {
+    if (rows) rows->waitFor(std::min(h - 1, v + 1 + opt.offset));  // the lowest row a crease test reads
     const char* row = keep.data() + static_cast<std::size_t>(v) * w;
     for (int u = nextSet(row, 0, w); u < w; u = nextSet(row, u + 1, w)) {
       const int i = v * w + u;

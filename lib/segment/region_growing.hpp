@@ -44,8 +44,11 @@ float linkTolerance(const LinkOptions& opt, float z);
 // indices ascending within each. A piece smaller than LinkOptions::min_part that only a cut between
 // two colours set apart goes back across it, to the part nearest its mean chromaticity.
 // `creases` (optional) receives the pixel pairs whose link was cut only because of a crease.
+// `rows` (optional): `normals` is still being computed on another thread; each row's links wait
+// for the normals they compare.
 std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::vector<char>& keep,
                                              const NormalImage& normals, const LinkOptions& opt,
-                                             std::vector<std::pair<int, int>>* creases = nullptr);
+                                             std::vector<std::pair<int, int>>* creases = nullptr,
+                                             const NormalRows* rows = nullptr);
 
 }  // namespace ccvfh::segment

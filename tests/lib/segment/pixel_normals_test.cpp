@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -80,6 +81,43 @@ TEST(PixelNormals, HolesAndAnEmptyMaskGiveNoNormal) {
   EXPECT_FALSE(ni.valid(100, 100));  // no point there
   EXPECT_TRUE(ni.valid(101, 100));   // its neighbour averages around the hole
   EXPECT_FALSE(ni.valid(102, 100));  // outside the margin of 0
+}
+
+TEST(PixelNormals, AReaderWaitsForItsRowAndTheRowsAreThoseOfTheWholeImage) {
+  const Eigen::Vector3f n = Eigen::Vector3f(0.0f, -0.8f, -0.6f).normalized();
+  const ccvfh::io::Cloud cloud = planeFrame(n, -1.0f);
+  std::vector<char> wanted(cloud.size(), 0);
+  for (int v = 100; v < 300; ++v)
+    for (int u = 200; u < 400; ++u) wanted[v * 640 + u] = 1;
+  const NormalImage whole = computeNormals(cloud, 4, wanted, 2);
+  NormalImage ni;
+  ccvfh::segment::NormalRows rows;
+  EXPECT_EQ(rows.done(), -1);
+  std::thread writer([&] { computeNormals(cloud, 4, wanted, 2, ni, rows); });
+  // Each row read once it is published equals the whole image's row: nothing is read unfinished.
+  for (int v = 0; v < 480; v += 7) {
+    rows.waitFor(v);
+    ASSERT_GE(rows.done(), v);
+    for (int u = 0; u < 640; ++u) {
+      ASSERT_EQ(ni.valid(u, v), whole.valid(u, v)) << u << "," << v;
+      if (whole.valid(u, v)) {
+        ASSERT_EQ(ni.at(u, v), whole.at(u, v)) << u << "," << v;
+      }
+    }
+  }
+  writer.join();
+  EXPECT_EQ(rows.done(), INT_MAX);
+  EXPECT_EQ(ni.normal, whole.normal);
+  EXPECT_EQ(ni.valid_, whole.valid_);
+}
+
+TEST(PixelNormals, NothingWantedStillLetsTheReaderGo) {
+  const ccvfh::io::Cloud cloud = planeFrame(Eigen::Vector3f(0, 0, -1), -1.0f);
+  NormalImage ni;
+  ccvfh::segment::NormalRows rows;
+  computeNormals(cloud, 4, std::vector<char>(cloud.size(), 0), 2, ni, rows);
+  rows.waitFor(479);  // returns: every row is final
+  EXPECT_FALSE(ni.valid(320, 240));
 }
 
 }  // namespace pixel_normals_test

@@ -5,10 +5,12 @@
 // answer is known.
 #include <cmath>
 #include <cstdint>
+#include <future>
 
 #include <gtest/gtest.h>
 
 #include "hand_made_frame.hpp"
+#include "lib/segment/synthetic_scene.hpp"
 #include "segment/region_growing.hpp"
 
 namespace ccvfh::segment {
@@ -98,6 +100,32 @@ TEST(RegionGrowing, TwoObjectsByChromaticity) {
   EXPECT_FALSE(pixelsOfTwoObjects(a, b));
   b.r = 40, b.g = 60, b.b = 200;
   EXPECT_TRUE(pixelsOfTwoObjects(a, b));
+}
+
+TEST(RegionGrowing, LinksReadBesideTheNormalsAreThoseReadAfterThem) {
+  // A box stacked on a box and two beside it: creases cut, and links at every row.
+  const auto scene = ccvfh::test::renderScene(320, 240,
+                                              {{-0.12f, 0.95f, 0.06f, 0.05f, 0.08f, 0, 200, 30, 30},
+                                               {-0.12f, 0.95f, 0.04f, 0.03f, 0.06f, 0.08f, 30, 200, 30},
+                                               {0.10f, 0.90f, 0.05f, 0.05f, 0.10f, 0, 30, 30, 200}},
+                                              {{0.0f, 0.75f, 0.035f, 0.10f, 200, 200, 30}}, 0.001f);
+  const io::Cloud& cloud = *scene.cloud;
+  std::vector<char> keep(cloud.size(), 0);
+  for (std::size_t i = 0; i < cloud.size(); ++i) keep[i] = scene.truth[i] > 1;  // the objects' pixels
+  LinkOptions lo;
+  lo.support_normal = Eigen::Vector3f(0.0f, -0.7071f, -0.7071f);
+  std::vector<std::pair<int, int>> creases_after, creases_beside;
+  const NormalImage after = computeNormals(cloud, 4, keep, 5);
+  const auto parts_after = connectedParts(cloud, keep, after, lo, &creases_after);
+  NormalImage beside;
+  NormalRows rows;
+  auto job = std::async(std::launch::async, [&] { computeNormals(cloud, 4, keep, 5, beside, rows); });
+  const auto parts_beside = connectedParts(cloud, keep, beside, lo, &creases_beside, &rows);
+  job.get();
+  EXPECT_GE(parts_after.size(), 3u);
+  EXPECT_FALSE(creases_after.empty());
+  EXPECT_EQ(parts_beside, parts_after);
+  EXPECT_EQ(creases_beside, creases_after);
 }
 
 }  // namespace
