@@ -9,7 +9,7 @@ namespace ccvfh::segment {
 Segmentation segmentRansacEuclidean(const io::Cloud& cloud, const SegmentOptions& opt);
 
 // Organised fast path on the pixel grid (cloud.isOrganized() must hold).
-Segmentation segmentOrganized(const io::Cloud& cloud, const SegmentOptions& opt);
+Segmentation segmentOrganized(const io::Cloud& cloud, const SegmentOptions& opt, const SceneWork& work = {});
 
 // True when p is finite and inside the ROI box.
 // Without short-circuits: it runs on every pixel, and a frame's holes make branches unpredictable.

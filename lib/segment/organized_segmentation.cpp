@@ -30,20 +30,23 @@ constexpr float kStandingHeight = 0.032f;
 
 // Steps 1-4 on the pixels of `keep` (the ROI, less the bands of the planes already refused as
 // the support).
-Segmentation segmentOnSupport(const io::Cloud& cloud, const SegmentOptions& opt, std::vector<char> keep) {
+Segmentation segmentOnSupport(const io::Cloud& cloud, const SegmentOptions& opt, const SceneWork& work,
+                              std::vector<char> keep) {
   Segmentation seg;
   seg.method = "organized";
   SupportOutline outline;
   seg.planes = removeSupport(cloud, opt, keep, &outline);
   if (!seg.planes.empty()) seg.support = seg.planes.front();
 
-  // The normals are computed on a thread of their own, the links read them a few rows behind: the
-  // two were a third of segmenting a Washington frame, one after the other on one core.
+  // Beside the links (SceneWork), the normals are computed on a thread of their own and the links
+  // read them some rows behind: the two were a third of segmenting a Washington frame, one after
+  // the other on one core.
   NormalImage normals;
   NormalRows rows;
-  std::future<void> normals_job = std::async(std::launch::async, [&] {
+  std::future<void> normals_job = std::async(work.normals_beside_links ? std::launch::async : std::launch::deferred, [&] {
     computeNormals(cloud, opt.normal_window, keep, opt.normal_window + 1, normals, rows);
   });
+  if (!work.normals_beside_links) normals_job.wait();
   LinkOptions lo;
   lo.cluster_tolerance = opt.cluster_tolerance;
   lo.concave_cos = std::cos(opt.concave_angle_deg * static_cast<float>(M_PI) / 180.0f);
@@ -51,7 +54,8 @@ Segmentation segmentOnSupport(const io::Cloud& cloud, const SegmentOptions& opt,
   lo.min_part = static_cast<std::size_t>(opt.min_cluster_size);
   if (seg.support) lo.support_normal = seg.support->coefficients.head<3>();
   std::vector<std::pair<int, int>> creases;
-  std::vector<std::vector<int>> parts = connectedParts(cloud, keep, normals, lo, &creases, &rows);
+  std::vector<std::vector<int>> parts =
+      connectedParts(cloud, keep, normals, lo, &creases, work.normals_beside_links ? &rows : nullptr);
   normals_job.get();
   if (seg.support)
     parts = rejoinStandingParts(cloud, std::move(parts), creases, seg.support->coefficients, kStandingHeight,
@@ -81,7 +85,7 @@ float heightOfPlaneAbove(const Eigen::Vector4f& upper, const Eigen::Vector4f& lo
 
 }  // namespace
 
-Segmentation segmentOrganized(const io::Cloud& cloud, const SegmentOptions& opt) {
+Segmentation segmentOrganized(const io::Cloud& cloud, const SegmentOptions& opt, const SceneWork& work) {
   const std::size_t n = cloud.size();
   std::vector<char> keep(n, 0);
   std::size_t valid_count = 0;
@@ -92,7 +96,7 @@ Segmentation segmentOrganized(const io::Cloud& cloud, const SegmentOptions& opt)
     seg.warnings.push_back("no finite point inside the region of interest");
     return seg;
   }
-  Segmentation seg = segmentOnSupport(cloud, opt, keep);
+  Segmentation seg = segmentOnSupport(cloud, opt, work, keep);
   // A small table seen with the floor beyond it: the floor is the larger plane, and the table, nearer
   // the camera than any floor pixel, lies outside the floor's outline with everything on it (the
   // shared Washington ball frames: nothing was left). When nothing stands on the support, its band
@@ -102,7 +106,7 @@ Segmentation segmentOrganized(const io::Cloud& cloud, const SegmentOptions& opt)
   if (!seg.objects.empty() || !seg.support) return seg;
   const PlaneModel floor = *seg.support;
   clearPlaneBand(cloud, opt, floor.coefficients, keep);
-  Segmentation above = segmentOnSupport(cloud, opt, std::move(keep));
+  Segmentation above = segmentOnSupport(cloud, opt, work, std::move(keep));
   if (above.objects.empty() || !above.support ||
       heightOfPlaneAbove(above.support->coefficients, floor.coefficients) <= opt.minHeight("organized"))
     return seg;

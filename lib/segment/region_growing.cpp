@@ -62,8 +62,11 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     else if (cut == kMaterialCrease) material_cuts.emplace_back(i, j);
     else if (creases) creases->emplace_back(i, j);
   };
+  constexpr int kBand = 32;
   for (int v = 0; v < h; ++v) {
-    if (rows) rows->waitFor(std::min(h - 1, v + 1 + opt.offset));  // the lowest row a crease test reads
+    // The lowest row a crease test of row v reads. The links are faster than the normals: waiting
+    // for each row put this thread to sleep and woke it once per row, so it waits for a band.
+    if (rows && rows->done() < std::min(h - 1, v + 1 + opt.offset)) rows->waitFor(std::min(h - 1, v + 1 + opt.offset + kBand));
     const char* row = keep.data() + static_cast<std::size_t>(v) * w;
     for (int u = nextSet(row, 0, w); u < w; u = nextSet(row, u + 1, w)) {
       const int i = v * w + u;

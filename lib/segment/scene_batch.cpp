@@ -46,6 +46,8 @@ std::vector<SceneOutcome> segmentScenes(const std::vector<SceneJob>& jobs, const
   // segments.
   if (std::any_of(jobs.begin(), jobs.end(), [](const SceneJob& j) { return !j.overlay.empty(); })) overlayModule();
   std::vector<SceneOutcome> out(jobs.size());
+  SceneWork work;
+  work.normals_beside_links = jobs.size() == 1 || batch.jobs == 1;  // one scene at a time
   io::parallelFor(jobs.size(), static_cast<int>(batch.jobs), [&](std::size_t i) {
     SceneOutcome& o = out[i];
     o.scene = jobs[i].scene.string();
@@ -53,7 +55,7 @@ std::vector<SceneOutcome> segmentScenes(const std::vector<SceneJob>& jobs, const
       const io::LoadedCloud loaded = io::loadCloud(jobs[i].scene, batch.load);
       Segmentation seg;
       try {
-        seg = segmentScene(*loaded.cloud, opt);
+        seg = segmentScene(*loaded.cloud, opt, work);
       } catch (const io::InputError& e) {
         throw io::InputError(jobs[i].scene, e.what());  // name the file in the one-line message
       }

@@ -30,7 +30,7 @@ void keepTheCapturedObject(const io::Cloud& cloud, Segmentation& seg, const Segm
 
 }  // namespace
 
-Segmentation segmentScene(const io::Cloud& cloud, const SegmentOptions& opt) {
+Segmentation segmentScene(const io::Cloud& cloud, const SegmentOptions& opt, const SceneWork& work) {
   opt.check();
   const bool any_finite = std::any_of(cloud.begin(), cloud.end(), [](const pcl::PointXYZRGB& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
@@ -41,9 +41,9 @@ Segmentation segmentScene(const io::Cloud& cloud, const SegmentOptions& opt) {
   Segmentation seg;
   if (opt.method == "organized") {
     if (cloud.isOrganized() && cloud.height > 1) {
-      seg = segmentOrganized(cloud, opt);
+      seg = segmentOrganized(cloud, opt, work);
     } else if (const auto grid = recoverPixelGrid(cloud)) {
-      seg = segmentOrganized(grid->cloud, opt);
+      seg = segmentOrganized(grid->cloud, opt, work);
       std::vector<std::vector<int>> clusters;
       for (const auto& o : seg.objects) {
         clusters.emplace_back();

@@ -38,7 +38,14 @@ struct Segmentation {
 // Segments `cloud` (organised or not, NaN points allowed). Throws io::InputError when the cloud
 // has no finite point in the region of interest... only when it has no finite point at all;
 // an empty region or a scene without plane or object is a result with a warning.
-Segmentation segmentScene(const io::Cloud& cloud, const SegmentOptions& opt);
+// How one scene's work is spread over threads, never what it finds: the result is the same.
+struct SceneWork {
+  // "organized": the normals on a thread of their own, beside the links that read them. For a
+  // scene segmented while nothing else runs: beside other scenes' workers the extra threads cost
+  // more than they save (150 Table II scenes with --jobs 2: 774 -> 890 ms).
+  bool normals_beside_links = false;
+};
+Segmentation segmentScene(const io::Cloud& cloud, const SegmentOptions& opt, const SceneWork& work = {});
 
 // Per-point labels: 0 = not an object, k = object k; the input's width, height and order.
 pcl::PointCloud<pcl::Label> labelCloud(const io::Cloud& cloud, const Segmentation& seg);
