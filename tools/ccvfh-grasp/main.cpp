@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   check->excludes(print)->excludes("--segments")->excludes("--predictions")->excludes("--cloud");
   print->excludes("--segments")->excludes("--predictions")->excludes("--robot");
   return ccvfh::tools::runTool(app, argc, argv, [&] {
-    ccvfh::tools::shareOneMallocArena();  // its threads help with one scene at a time
+    ccvfh::tools::setUpForOneFrame();  // its threads help with one scene at a time
     if (!cli.print_robot.empty()) return ccvfh::tools::runPrintRobot(cli);
     if (!cli.check.empty()) return ccvfh::tools::runCheck(cli);
     return ccvfh::tools::runPlan(cli);

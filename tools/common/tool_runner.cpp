@@ -1,8 +1,10 @@
 #include "tool_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <thread>
 
 #include <cstdint>
 #include <cstdlib>
@@ -25,6 +27,8 @@ namespace {
 std::chrono::steady_clock::time_point g_start = std::chrono::steady_clock::now();
 int g_verbosity = 0;
 bool g_quiet = false;
+// The huge-page part of the heap (adviseHugePageHeap), empty when none was set up.
+std::uintptr_t g_huge_begin = 0, g_huge_end = 0;
 
 // The first 64 MB of heap in 2 MB pages. A frame's buffers are touched once each, so a tool's
 // time on one frame went largely to page faults, 4 kB at a time, and under a hypervisor each
@@ -43,7 +47,8 @@ void adviseHugePageHeap() {
   if (probe && after > before && at < reinterpret_cast<std::uintptr_t>(after)) {  // it grew the break
     const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(before) + kHuge - 1) & ~(kHuge - 1);
     const auto end = reinterpret_cast<std::uintptr_t>(after) & ~(kHuge - 1);
-    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    if (end > begin && madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE) == 0)
+      g_huge_begin = begin, g_huge_end = end;
   }
   std::free(probe);
   mallopt(M_TOP_PAD, 128 << 10);  // glibc's default again: later growth as before
@@ -51,13 +56,24 @@ void adviseHugePageHeap() {
 
 }  // namespace
 
-void shareOneMallocArena() {
+void setUpForOneFrame() {
   // A thread's own arena is fresh mmap'd memory, outside the heap's huge pages, so a frame decoded
   // or a cloud built on a helper thread faulted in 4 kB at a time (ccvfh-grasp with its scene
   // loaded beside the objects: 53 to 82 ms wall). Only for one frame: threads that each work
   // through frames of a batch allocate side by side, and sharing one arena made ccvfh-segment
   // --jobs 2 over 150 scenes 10 % slower (640 to 710 ms).
   mallopt(M_ARENA_MAX, 1);
+  // The kernel zeroes each page of the heap where it is first written, on the thread that writes
+  // it, and under this hypervisor that is slow (up to 1.5 ms per MB where the host has taken the
+  // memory back). One Kinect frame's buffers (file, decoded images, cloud, normals: 18-20 MB in
+  // ccvfh-segment and ccvfh-grasp, by massif) are faulted in ahead, on a thread of their own, while
+  // the main thread reads and decodes the frame. MADV_POPULATE_WRITE maps the pages without
+  // writing to them, so it races with nothing that malloc hands out meanwhile; on a kernel
+  // without it (before 5.14) the call fails and the pages fault as before.
+  constexpr std::uintptr_t kOneFrame = std::uintptr_t{24} << 20;
+  const std::uintptr_t begin = g_huge_begin, end = std::min(g_huge_end, g_huge_begin + kOneFrame);
+  if (end <= begin) return;
+  std::thread([begin, end] { madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE); }).detach();
 }
 
 double elapsedSeconds() {

@@ -16,11 +16,12 @@ void addCommonOptions(CLI::App& app);
 // exception gives one line and 1. `body` returns the exit code of a successful run.
 int runTool(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
-// Seconds since `runTool` started, for PCL-tools-style "done in 1.23 s" lines.
-// For a tool that works on one frame with helper threads: every thread allocates from the main
-// heap (and its huge pages). Call before any thread is started.
-void shareOneMallocArena();
+// For a tool that works on one frame: every thread allocates from the main heap (and its huge
+// pages), and the first 24 MB of that heap are faulted in on a background thread while the frame
+// is read. Call before any thread is started.
+void setUpForOneFrame();
 
+// Seconds since `runTool` started, for PCL-tools-style "done in 1.23 s" lines.
 double elapsedSeconds();
 
 // True when -q/--quiet was given: progress bars stay silent.
