@@ -6,6 +6,12 @@
 #include <Eigen/Eigenvalues>
 
 namespace ccvfh::describe {
+namespace {
+
+// GCC's and Clang's generic vectors: element-wise IEEE arithmetic, one SSE2 register on x86-64.
+using Double2 = double __attribute__((vector_size(16)));
+
+}  // namespace
 
 SurfaceNormals estimateNormals(const Surface& s, const std::vector<std::uint8_t>& active, float radius,
                                NeighbourSearch::Mode mode, const SurfaceNormals* all) {
@@ -31,21 +37,29 @@ SurfaceNormals estimateNormals(const Surface& s, const std::vector<std::uint8_t>
     // Moments about the query point in double: no cancellation for clouds far from the origin.
     const Eigen::Vector3d p0 = s.points[i].cast<double>();
     // The six distinct second moments: d_a * d_b == d_b * d_a exactly, so the lower triangle
-    // copied from the upper one is the same matrix, bit for bit, as summing all nine. Every
-    // sum is a scalar of its own, not an Eigen::Vector3d: GCC packed two of the vector's three
-    // into one SSE register through the stack, and the reload stalled on the two stores behind
-    // it (a third of estimateNormals' perf samples). The additions are the same, in the same order.
-    double sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-    const double px = p0.x(), py = p0.y(), pz = p0.z();
+    // copied from the upper one is the same matrix, bit for bit, as summing all nine. Each sum
+    // is a lane of a two-double vector (SSE2, baseline x86-64): a lane adds the same terms in the
+    // same order as a scalar would. Left to scalars, GCC packed sx and sy itself, through two
+    // 8-byte stores and a 16-byte reload that waited on them, and spilled two more sums to the
+    // stack: that stall held about 40 % of estimateNormals' perf samples.
+    const Double2 p01 = {p0.x(), p0.y()};
+    const double pz = p0.z();
+    Double2 s01 = {0, 0}, xx_xy = {0, 0}, xz_yz = {0, 0}, yy_zz = {0, 0};
+    double sz = 0;
     std::size_t count = 0;
     search.visit(i, [&](std::uint32_t, const Eigen::Vector3f& q) {
-      const double dx = static_cast<double>(q.x()) - px, dy = static_cast<double>(q.y()) - py,
-                   dz = static_cast<double>(q.z()) - pz;
-      sx += dx; sy += dy; sz += dz;
-      xx += dx * dx; xy += dx * dy; xz += dx * dz;
-      yy += dy * dy; yz += dy * dz; zz += dz * dz;
+      const Double2 d01 = Double2{q.x(), q.y()} - p01;
+      const double dz = static_cast<double>(q.z()) - pz;
+      const Double2 dx = {d01[0], d01[0]}, dzz = {dz, dz}, dyz = {d01[1], dz};
+      s01 += d01;
+      sz += dz;
+      xx_xy += dx * d01;
+      xz_yz += d01 * dzz;
+      yy_zz += dyz * dyz;
       ++count;
     });
+    const double sx = s01[0], sy = s01[1], xx = xx_xy[0], xy = xx_xy[1], xz = xz_yz[0], yz = xz_yz[1],
+                 yy = yy_zz[0], zz = yy_zz[1];
     if (!out.neighbours.empty()) out.neighbours[i] = static_cast<std::uint32_t>(count);
     if (count < 3) continue;
     if (reuse && count == all->neighbours[i]) {
