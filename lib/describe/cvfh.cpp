@@ -138,23 +138,24 @@ std::vector<std::vector<std::uint32_t>> smoothRegions(const Surface& s, const Su
   const NeighbourSearch search(s, smooth, opt.cluster_tolerance, mode);
   const float cos_eps = std::cos(opt.eps_angle);
   std::vector<std::uint8_t> done(n, 0);
-  std::vector<std::uint32_t> nb;
+  // A neighbour can join a region only while it is in none and has a normal.
+  std::vector<std::uint8_t> closed(n, 0);
+  for (std::size_t i = 0; i < n; ++i) closed[i] = !rn.finite(i);
+  auto isClosed = [&](std::uint32_t j) { return closed[j] != 0; };
   for (std::size_t seed = 0; seed < n; ++seed) {
     if (!smooth[seed] || done[seed]) continue;
-    done[seed] = 1;
+    done[seed] = closed[seed] = 1;
     std::vector<std::uint32_t> queue{static_cast<std::uint32_t>(seed)};
     for (std::size_t q = 0; q < queue.size(); ++q) {
       const std::uint32_t i = queue[q];
       if (!rn.finite(i)) continue;  // no normal: cannot vouch for any neighbour
-      nb.clear();
-      search.find(i, nb);
-      for (const std::uint32_t j : nb) {
-        if (done[j] || !rn.finite(j)) continue;
-        if (rn.normal[i].dot(rn.normal[j]) > cos_eps) {
-          done[j] = 1;
+      const Eigen::Vector3f& ni = rn.normal[i];
+      search.visitUnless(i, isClosed, [&](std::uint32_t j, const Eigen::Vector3f&) {
+        if (ni.dot(rn.normal[j]) > cos_eps) {
+          done[j] = closed[j] = 1;
           queue.push_back(j);
         }
-      }
+      });
     }
     if (queue.size() >= opt.min_region_points) {
       std::sort(queue.begin(), queue.end());

@@ -66,18 +66,25 @@ class NeighbourSearch {
   // cost about 8 % of describing the cereal boxes, by perf sample counts).
   template <typename Visit>
   void visit(std::size_t i, Visit&& visit) const {
-    if (mode_ == Mode::kPixel) visitPixel(i, visit);
-    else visitGrid(i, visit);
+    visitUnless(i, [](std::uint32_t) { return false; }, visit);
+  }
+  // visit() of the points j for which skip(j) is false, in the same order; skip is asked before
+  // the distance test, which a caller that would ignore j anyway need not pay for (the smooth
+  // regions' growing meets most neighbours after they joined the region).
+  template <typename Skip, typename Visit>
+  void visitUnless(std::size_t i, Skip&& skip, Visit&& visit) const {
+    if (mode_ == Mode::kPixel) visitPixel(i, skip, visit);
+    else visitGrid(i, skip, visit);
   }
   Mode mode() const { return mode_; }
   // Pixel mode: whether two active points have one pixel (the first of them is searched).
   bool sharedPixels() const { return shared_pixels_; }
 
  private:
-  template <typename Visit>
-  void visitGrid(std::size_t i, Visit& visit) const;
-  template <typename Visit>
-  void visitPixel(std::size_t i, Visit& visit) const;
+  template <typename Skip, typename Visit>
+  void visitGrid(std::size_t i, Skip& skip, Visit& visit) const;
+  template <typename Skip, typename Visit>
+  void visitPixel(std::size_t i, Skip& skip, Visit& visit) const;
 
   const Surface& s_;
   float radius_, radius2_;
@@ -104,8 +111,8 @@ class NeighbourSearch {
 // The neighbour strategy for a surface: pixel when it has pixel coordinates and `allow_pixels`.
 NeighbourSearch::Mode chooseMode(const Surface& s, bool allow_pixels);
 
-template <typename Visit>
-void NeighbourSearch::visitGrid(std::size_t i, Visit& visit) const {
+template <typename Skip, typename Visit>
+void NeighbourSearch::visitGrid(std::size_t i, Skip& skip, Visit& visit) const {
   const Eigen::Vector3f& p = s_.points[i];
   const Eigen::Vector3f q = (p - origin_) / cell_;
   const int cx = static_cast<int>(std::floor(q.x())), cy = static_cast<int>(std::floor(q.y())),
@@ -118,13 +125,13 @@ void NeighbourSearch::visitGrid(std::size_t i, Visit& visit) const {
       const std::size_t base = (static_cast<std::size_t>(x) * ny_ + y) * nz_;
       for (std::uint32_t k = cell_start_[base + z0]; k < cell_start_[base + z1 + 1]; ++k) {
         const std::uint32_t j = sorted_[k];
-        if ((s_.points[j] - p).squaredNorm() <= radius2_) visit(j, s_.points[j]);
+        if (!skip(j) && (s_.points[j] - p).squaredNorm() <= radius2_) visit(j, s_.points[j]);
       }
     }
 }
 
-template <typename Visit>
-void NeighbourSearch::visitPixel(std::size_t i, Visit& visit) const {
+template <typename Skip, typename Visit>
+void NeighbourSearch::visitPixel(std::size_t i, Skip& skip, Visit& visit) const {
   const Eigen::Vector3f& p = s_.points[i];
   const int u = s_.pixel_x[i] - px0_, v = s_.pixel_y[i] - py0_;
   if (s_.pixel_x[i] < 0 || s_.pixel_y[i] < 0 || u < 0 || v < 0 || u >= pw_ || v >= ph_) {
@@ -135,7 +142,8 @@ void NeighbourSearch::visitPixel(std::size_t i, Visit& visit) const {
   const int stride = std::max(1, (half + kMaxHalfSamples - 1) / kMaxHalfSamples);
   const int steps = half / stride;
   auto consider = [&](const PixelCell& c) {
-    if (c.index >= 0 && (c.point - p).squaredNorm() <= radius2_) visit(static_cast<std::uint32_t>(c.index), c.point);
+    if (c.index >= 0 && !skip(static_cast<std::uint32_t>(c.index)) && (c.point - p).squaredNorm() <= radius2_)
+      visit(static_cast<std::uint32_t>(c.index), c.point);
   };
   // The samples inside the image, rows from top to bottom, left to right.
   const int dy0 = std::max(-steps, -(v / stride)), dy1 = std::min(steps, (ph_ - 1 - v) / stride);
