@@ -120,5 +120,27 @@ TEST(Surface, NormalsOfASubsetCopiedFromEveryPointsAreTheOnesEstimatedAgain) {
   EXPECT_EQ(estimateNormals(s, {}, 0.02f, NeighbourSearch::Mode::kGrid).pixel_radius, 0.0f);
 }
 
+TEST(Surface, VisitUnlessGivesTheVisitedPointsThatAreNotSkippedInTheirOrder) {
+  const io::LoadedCloud c = organisedSphere(570.34f, 640, 480, true);
+  const Surface s = finiteSurface(c);
+  for (const auto mode : {NeighbourSearch::Mode::kPixel, NeighbourSearch::Mode::kGrid}) {
+    const NeighbourSearch search(s, {}, 0.015f, mode);
+    auto skip = [](std::uint32_t j) { return j % 3 == 1; };
+    for (std::size_t i = 0; i < s.points.size(); i += 17) {
+      std::vector<std::uint32_t> all, kept;
+      search.find(i, all);
+      search.visitUnless(i, skip, [&](std::uint32_t j, const Eigen::Vector3f& q) {
+        EXPECT_EQ(q, s.points[j]);
+        kept.push_back(j);
+      });
+      std::vector<std::uint32_t> expected;
+      for (const std::uint32_t j : all)
+        if (!skip(j)) expected.push_back(j);
+      ASSERT_FALSE(all.empty());
+      EXPECT_EQ(kept, expected) << "point " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ccvfh::describe
