@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Eigenvalues>
+#include "describe/smallest_eigenpair.hpp"
 
 namespace ccvfh::describe {
 namespace {
@@ -72,15 +72,13 @@ SurfaceNormals estimateNormals(const Surface& s, const std::vector<std::uint8_t>
     const double k = static_cast<double>(count);
     const Eigen::Vector3d mean = Eigen::Vector3d(sx, sy, sz) / k;
     const Eigen::Matrix3d cov = sq / k - mean * mean.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(cov);
-    const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
+    const Eigenpair smallest = smallestEigenpair(cov);
     const double trace = cov.trace();
-    Eigen::Vector3d normal = eig.eigenvectors().col(0);
+    Eigen::Vector3d normal = smallest.vector;
     if (!normal.allFinite() || !(trace > 0.0)) continue;
     if (normal.dot(-p0) < 0.0) normal = -normal;  // towards the camera at the origin
     out.normal[i] = normal.normalized().cast<float>();
-    out.curvature[i] = static_cast<float>(std::max(0.0, lambda(0)) / trace);
+    out.curvature[i] = static_cast<float>(std::max(0.0, smallest.value) / trace);
   }
   return out;
 }
