@@ -100,6 +100,11 @@ int runDescribe(DescribeFlags& f) {
   const std::vector<PartOutput> parts = partOutputs(f.also_output, opt, f.output);
   std::vector<std::string> part_names;
   for (const auto& p : parts) part_names.push_back(p.descriptor);
+  // One frame's objects, as the chain describes them: a helper thread's own arena was fresh
+  // memory, and its page faults cost ccvfh-describe --jobs 2 about 5 ms of CPU on table_1_32's
+  // 11 objects. Over the segments of 62 frames sharing the arena cost nothing either (task-clock
+  // 3047/3003 ms own arenas, 2988/2985 shared), but batches keep the policy of shareOneMallocArena.
+  if (f.inputs.size() == 1 && std::filesystem::exists(f.inputs[0] / "segments.json")) shareOneMallocArena();
   ProgressBar bar("describe");
   const std::vector<d::BatchResult> results = d::describeAllWithParts(items, opt, part_names, f.batch, bar.callback());
   bar.finish();
