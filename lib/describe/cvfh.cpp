@@ -142,6 +142,7 @@ std::vector<std::vector<std::uint32_t>> smoothRegions(const Surface& s, const Su
   std::vector<std::uint8_t> closed(n, 0);
   for (std::size_t i = 0; i < n; ++i) closed[i] = !rn.finite(i);
   auto isClosed = [&](std::uint32_t j) { return closed[j] != 0; };
+  std::vector<std::uint8_t> member(n, 0);
   for (std::size_t seed = 0; seed < n; ++seed) {
     if (!smooth[seed] || done[seed]) continue;
     done[seed] = closed[seed] = 1;
@@ -158,7 +159,15 @@ std::vector<std::vector<std::uint32_t>> smoothRegions(const Surface& s, const Su
       });
     }
     if (queue.size() >= opt.min_region_points) {
-      std::sort(queue.begin(), queue.end());
+      // In index order by one pass over the points rather than a sort: a region holds up to
+      // every point of the object, and sorting it took 1.3 % of describing the chain's objects.
+      for (const std::uint32_t j : queue) member[j] = 1;
+      std::size_t k = 0;
+      for (std::size_t j = 0; j < n; ++j)
+        if (member[j]) {
+          member[j] = 0;
+          queue[k++] = static_cast<std::uint32_t>(j);
+        }
       regions.push_back(std::move(queue));
     }
   }
