@@ -103,8 +103,8 @@ int runDescribe(DescribeFlags& f) {
   // One frame's objects, as the chain describes them: a helper thread's own arena was fresh
   // memory, and its page faults cost ccvfh-describe --jobs 2 about 5 ms of CPU on table_1_32's
   // 11 objects. Over the segments of 62 frames sharing the arena cost nothing either (task-clock
-  // 3047/3003 ms own arenas, 2988/2985 shared), but batches keep the policy of shareOneMallocArena.
-  if (f.inputs.size() == 1 && std::filesystem::exists(f.inputs[0] / "segments.json")) shareOneMallocArena();
+  // 3047/3003 ms own arenas, 2988/2985 shared), but batches keep the one-frame policy.
+  if (f.inputs.size() == 1 && std::filesystem::exists(f.inputs[0] / "segments.json")) setUpForOneFrame();
   ProgressBar bar("describe");
   const std::vector<d::BatchResult> results = d::describeAllWithParts(items, opt, part_names, f.batch, bar.callback());
   bar.finish();
