@@ -11,6 +11,7 @@
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
 #include "io/math_constants.hpp"
+#include "io/parallel_for.hpp"
 
 namespace ccvfh::grasp {
 namespace {
@@ -187,22 +188,21 @@ json candidateJson(const GraspCandidate& c) {
           {"detail", c.detail}};
 }
 
-// The search planner for one object: candidates in order of preference, each checked for width,
-// collisions and the table, the first that passes them and has IK for all five waypoints taken.
-Solved searchGrasp(const SegmentedScene& scene, std::size_t k, const SceneGeometry& geometry,
-                   const RobotModel& robot, const PlanOptions& options, const PlacePose& place, const Joints& previous,
-                   const std::string& previous_name, json& o) {
-  const SegmentedObject& object = scene.objects[k];
+// One object's candidates in order of preference, each checked for width, collisions and the
+// table: all that the search needs of its geometry. None of it depends on the arm's joints, so
+// the objects are checked on several threads before the search goes through them in turn.
+struct CheckedCandidates {
+  Eigen::Vector3d grasp_point = Eigen::Vector3d::Zero(), up = Eigen::Vector3d::UnitZ();
+  ObjectExtent extent;
+  std::vector<GraspCandidate> candidates;
+};
+
+CheckedCandidates checkCandidates(const SegmentedScene& scene, std::size_t k, const SceneGeometry& geometry,
+                                  const RobotModel& robot, const PlanOptions& options) {
   GraspScene gs = graspTarget(scene, k, geometry, robot, options);
   bool has_obstacles = false;
-  const ObjectExtent& x = gs.extent;
   std::vector<GraspCandidate> cands = graspCandidates(gs.grasp_point, Eigen::Vector3d::Zero(), gs, options.candidates);
-  Solved best;
-  int chosen = -1;
-  std::map<std::string, int> seen;
-  std::string first_unreachable, first_collision;
-  for (std::size_t i = 0; i < cands.size(); ++i) {
-    GraspCandidate& c = cands[i];
+  for (GraspCandidate& c : cands) {
     checkCandidate(c, gs, robot.gripper, robot.approach_offset, options.candidates);
     // The width, table and palm checks come before the obstacles' and do not read them, so a
     // candidate they refuse is refused as with them; the first that passes them is checked again
@@ -212,11 +212,28 @@ Solved searchGrasp(const SegmentedScene& scene, std::size_t k, const SceneGeomet
       has_obstacles = true;
       checkCandidate(c, gs, robot.gripper, robot.approach_offset, options.candidates);
     }
+  }
+  return {gs.grasp_point, gs.up, std::move(gs.extent), std::move(cands)};
+}
+
+// The search planner for one object: of its checked candidates, the first that passed the checks
+// and has IK for all five waypoints is taken.
+Solved searchGrasp(const SegmentedObject& object, CheckedCandidates& checked, const RobotModel& robot,
+                   const PlanOptions& options, const PlacePose& place, const Joints& previous,
+                   const std::string& previous_name, json& o) {
+  const ObjectExtent& x = checked.extent;
+  std::vector<GraspCandidate>& cands = checked.candidates;
+  Solved best;
+  int chosen = -1;
+  std::map<std::string, int> seen;
+  std::string first_unreachable, first_collision;
+  for (std::size_t i = 0; i < cands.size(); ++i) {
+    GraspCandidate& c = cands[i];
     if (c.status == "ok" && chosen < 0) {
       const Eigen::Vector3d a = c.pose.linear().col(2);
       Eigen::Isometry3d pre = c.pose, lift = c.pose, place_pose = c.pose;
       pre.translation() -= robot.approach_offset * a;
-      lift.translation() += robot.lift_offset * gs.up;
+      lift.translation() += robot.lift_offset * checked.up;
       if (c.approach == "top_down") {
         place_pose = topDownToolPose(place.position, place.yaw);
       } else {  // held from the side: put down upright, approach turned to the place yaw
@@ -245,8 +262,8 @@ Solved searchGrasp(const SegmentedScene& scene, std::size_t k, const SceneGeomet
   json cj = json::array();
   for (const auto& c : cands) cj.push_back(candidateJson(c));
   json& grasp = o["grasp"];
-  grasp["point_camera"] = vectorJson(robot.camera_to_base.inverse() * gs.grasp_point);
-  grasp["point_base"] = vectorJson(gs.grasp_point);
+  grasp["point_camera"] = vectorJson(robot.camera_to_base.inverse() * checked.grasp_point);
+  grasp["point_base"] = vectorJson(checked.grasp_point);
   grasp["visible_centroid_camera"] = vectorJson(object.centroid);
   grasp["extent"] = {{"shape", x.shape}, {"fit_rms", x.rms}, {"height", x.height},
                      {"centre_base", vectorJson(x.centre)}};
@@ -462,10 +479,29 @@ json planGrasps(const std::vector<SegmentedScene>& scenes, const std::vector<Pre
   const Eigen::Vector3d up(0, 0, 1);
   for (const SegmentedScene& scene : scenes) {
     const SceneGeometry geometry = needs_points ? sceneGeometry(scene, robot, options.jobs) : SceneGeometry();
+    auto objectId = [&scene](std::size_t k) { return scene.input_path + "#" + std::to_string(scene.objects[k].id); };
+    // The objects the search plans have their candidates checked first, on `jobs` threads: the
+    // checks were most of the search's time, an object's IK starts where the previous object was
+    // put down, and the checks do not depend on it.
+    std::vector<long> match(scene.objects.size());
+    std::vector<std::string> match_how(scene.objects.size());
+    std::vector<std::size_t> searched;
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+      const long p = findPrediction(ix, objectId(k), scene.objects[k].id, scenes.size() == 1, match_how[k]);
+      match[k] = p;
+      if (options.approach == "search" && p >= 0 && predictions[p].predicted != io::kUnknownLabel &&
+          robot.place.count(predictions[p].predicted))
+        searched.push_back(k);
+    }
+    std::vector<CheckedCandidates> checked(scene.objects.size());
+    io::parallelFor(
+        searched.size(), options.jobs,
+        [&](std::size_t i) { checked[searched[i]] = checkCandidates(scene, searched[i], geometry, robot, options); },
+        nullptr);
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
       const SegmentedObject& object = scene.objects[k];
       json o;
-      o["id"] = scene.input_path + "#" + std::to_string(object.id);
+      o["id"] = objectId(k);
       o["segments"] = scene.segments_file.string();
       o["object"] = object.id;
       o["file"] = object.file;
@@ -477,16 +513,15 @@ json planGrasps(const std::vector<SegmentedScene>& scenes, const std::vector<Pre
                     {"yaw", g.yaw},
                     {"spread_ratio", g.spread_ratio},
                     {"shape", g.round ? "round" : "elongated"}};
-      std::string how;
-      const long p = findPrediction(ix, o["id"].get<std::string>(), object.id, scenes.size() == 1, how);
-      o["matched_by"] = how;
+      const long p = match[k];
+      o["matched_by"] = match_how[k];
       o["class"] = nullptr;
       o["score"] = nullptr;
       o["label"] = nullptr;
       o["waypoints"] = json::array();
       if (p < 0) {
         o["status"] = "no_prediction";
-        o["reason"] = "predictions.csv has no row for this object (" + how + ")";
+        o["reason"] = "predictions.csv has no row for this object (" + match_how[k] + ")";
       } else {
         used[p] = true;
         const Prediction& pr = predictions[p];
@@ -521,7 +556,8 @@ json planGrasps(const std::vector<SegmentedScene>& scenes, const std::vector<Pre
               o["reason"] = solved.failure;
             }
           } else {
-            const Solved solved = searchGrasp(scene, k, geometry, robot, options, place->second, previous, previous_name, o);
+            const Solved solved =
+                searchGrasp(object, checked[k], robot, options, place->second, previous, previous_name, o);
             if (o["status"] == "planned") {
               previous = solved.last;
               previous_name = o["id"].get<std::string>() + " place";

@@ -32,7 +32,9 @@ struct PlanOptions {
   std::string grasp_point = "object-centre";  // or "visible-centroid" (the paper's)
   std::string approach = "search";            // or "paper": one top-down yaw, no width or collision check
   CandidateOptions candidates;
-  int jobs = 0;  // threads fitting the objects' shapes (0: all cores); the plan does not depend on it
+  // Threads fitting the objects' shapes and checking their candidates (0: all cores); the plan
+  // does not depend on it.
+  int jobs = 0;
   void check() const;
 };
 

@@ -27,7 +27,9 @@ int main(int argc, char** argv) {
   app.add_option("--top-down-yaws", cli.plan.candidates.top_down_yaws, "top-down candidates over 180 degrees (6)");
   app.add_option("--side-approaches", cli.plan.candidates.side_approaches, "side candidates, 30 degrees apart (7)");
   app.add_option("--collision-margin", cli.plan.candidates.collision_margin, "m around the swept gripper (0.005)");
-  app.add_option("--jobs", cli.plan.jobs, "threads fitting the objects' shapes (0: all cores; the plan is the same for any value)");
+  app.add_option("--jobs", cli.plan.jobs,
+                 "threads fitting the objects' shapes and checking their grasps (0: all cores; the plan is the same "
+                 "for any value)");
   app.add_option("--round-ratio", cli.plan.round_ratio,
                  "minor/major horizontal spread above which an object is round (default 0.8)");
   app.add_flag("!--any-elbow", cli.plan.prefer_elbow_up, "do not prefer elbow-up solutions");
