@@ -13,6 +13,7 @@
 #include "io/cloud_io.hpp"
 #include "io/input_error.hpp"
 #include "io/parallel_for.hpp"
+#include "io/rgbd_pair.hpp"
 
 namespace ccvfh::grasp {
 namespace {
@@ -46,6 +47,26 @@ fs::path sceneCloudPath(const SegmentedScene& scene, const std::string& cloud) {
                        "pass --cloud FILE for each --segments, or --approach paper (no collision check)");
 }
 
+// The scene cloud's finite points; a depth image (an RGB-D pair's, as ccvfh-segment records it)
+// is turned into them directly, without the organised cloud a loader builds.
+io::PixelPoints scenePixelPoints(const fs::path& path, const io::LoadOptions& lo) {
+  if (!lo.depth.empty() && io::isColourImagePath(path)) return io::loadDepthPoints(path, lo.depth, lo.camera);
+  const io::LoadedCloud lc = io::loadCloud(path, lo);
+  io::PixelPoints out;
+  out.width = lc.cloud->width;
+  out.height = lc.cloud->height;
+  const bool organised = out.height > 1 && std::size_t{out.width} * out.height == lc.cloud->points.size();
+  if (organised) out.at_pixel.assign(lc.cloud->points.size(), -1);
+  out.points.reserve(lc.cloud->points.size());
+  for (std::size_t i = 0; i < lc.cloud->points.size(); ++i) {
+    const auto& p = lc.cloud->points[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    if (organised) out.at_pixel[i] = static_cast<std::int32_t>(out.points.size());
+    out.points.emplace_back(p.x, p.y, p.z);
+  }
+  return out;
+}
+
 }  // namespace
 
 void loadScenePoints(SegmentedScene& scene, const std::string& cloud) {
@@ -57,7 +78,8 @@ void loadScenePoints(SegmentedScene& scene, const std::string& cloud) {
   // The scene (a depth image to decode, most of the time) loads on a second thread while the
   // objects' clouds load here: neither needs the other until the points are matched below. Its
   // error, if any, is still the one reported first.
-  std::future<io::LoadedCloud> scene_cloud = std::async(std::launch::async, [&path, &lo] { return io::loadCloud(path, lo); });
+  std::future<io::PixelPoints> scene_cloud =
+      std::async(std::launch::async, [&path, &lo] { return scenePixelPoints(path, lo); });
   std::vector<io::LoadedCloud> object_clouds;
   std::exception_ptr object_error;
   try {
@@ -69,23 +91,16 @@ void loadScenePoints(SegmentedScene& scene, const std::string& cloud) {
   } catch (...) {
     object_error = std::current_exception();
   }
-  const io::LoadedCloud lc = scene_cloud.get();
+  io::PixelPoints sp = scene_cloud.get();
   if (object_error) std::rethrow_exception(object_error);
   scene.cloud = path.string();
-  scene.scene_points.clear();
   // An object cut from an organised scene is the crop of its pixel box (ccvfh-segment), so its
   // points are found at their pixels; any other object cloud through a hash of the coordinates,
   // built only when one needs it (hashing a frame's 300k points had been a third of planning).
-  const std::size_t W = lc.cloud->width, H = lc.cloud->height;
-  const bool organised = H > 1 && W * H == lc.cloud->points.size();
-  std::vector<std::int32_t> at_pixel(organised ? W * H : 0, -1);
-  scene.scene_points.reserve(lc.cloud->points.size());
-  for (std::size_t i = 0; i < lc.cloud->points.size(); ++i) {
-    const auto& p = lc.cloud->points[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    if (organised) at_pixel[i] = static_cast<std::int32_t>(scene.scene_points.size());
-    scene.scene_points.emplace_back(p.x, p.y, p.z);
-  }
+  const std::size_t W = sp.width, H = sp.height;
+  const bool organised = H > 1 && !sp.at_pixel.empty();
+  const std::vector<std::int32_t>& at_pixel = sp.at_pixel;
+  scene.scene_points = std::move(sp.points);
   std::unordered_map<PointKey, std::size_t, PointKeyHash> index;
   auto byCoordinates = [&](float x, float y, float z) -> long {
     if (index.empty())

@@ -124,6 +124,54 @@ TEST(RgbdPair, WithoutColourThePointsAreTheSameAndWhite) {
   EXPECT_EQ(loadCloud(dir / "f_7.png", geometry).finite_points, full.finite_points);
 }
 
+TEST(RgbdPair, DepthPointsAreTheCloudsFinitePointsWithTheirPixels) {
+  ScratchDir dir;
+  RasterImage d = depthImage(5, 4, 0);
+  for (std::size_t i = 0; i < d.words.size(); ++i) d.words[i] = i % 3 == 1 ? 0 : static_cast<std::uint16_t>(700 + 37 * i);
+  writePng(dir / "f_8.png", rgbImage(5, 4));
+  writePng(dir / "f_8_depth.png", d);
+  LoadOptions geometry{dir / "f_8_depth.png", smallCamera()};
+  geometry.colour = false;
+  const LoadedCloud lc = loadCloud(dir / "f_8.png", geometry);
+  const PixelPoints pp = loadDepthPoints(dir / "f_8.png", dir / "f_8_depth.png", smallCamera());
+  EXPECT_EQ(pp.width, 5u);
+  EXPECT_EQ(pp.height, 4u);
+  ASSERT_EQ(pp.at_pixel.size(), lc.cloud->size());
+  ASSERT_EQ(pp.points.size(), lc.finite_points);
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < lc.cloud->size(); ++i) {
+    const auto& p = (*lc.cloud)[i];
+    if (std::isnan(p.z)) {
+      EXPECT_EQ(pp.at_pixel[i], -1);
+      continue;
+    }
+    ASSERT_EQ(pp.at_pixel[i], static_cast<std::int32_t>(next));
+    const Eigen::Vector3f& q = pp.points[next++];
+    EXPECT_TRUE(q.x() == p.x && q.y() == p.y && q.z() == p.z) << "pixel " << i;  // the same floats, bit for bit
+  }
+  // The same errors as the cloud's.
+  auto messages = [&](const std::filesystem::path& depth) {
+    std::string of_cloud = "(no error)", of_points = "(no error)";
+    try {
+      loadCloud(dir / "f_8.png", {depth, smallCamera(), false});
+    } catch (const InputError& e) {
+      of_cloud = e.what();
+    }
+    try {
+      loadDepthPoints(dir / "f_8.png", depth, smallCamera());
+    } catch (const InputError& e) {
+      of_points = e.what();
+    }
+    EXPECT_NE(of_points, "(no error)");
+    EXPECT_EQ(of_points, of_cloud);
+  };
+  messages(dir / "none_depth.png");
+  writePng(dir / "f_8_depth.png", depthImage(5, 4, 0));
+  messages(dir / "f_8_depth.png");
+  test::writeText(dir / "f_8_depth.png", "garbage");
+  messages(dir / "f_8_depth.png");
+}
+
 TEST(RgbdPair, DefaultCameraIsTheWashingtonKinect) {
   ScratchDir dir;
   RasterImage d = depthImage(640, 480, 0);
