@@ -4,6 +4,9 @@
 #include <cmath>
 
 #include <Eigen/Dense>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "io/math_constants.hpp"
 
@@ -76,6 +79,25 @@ double residualBound(CostBuffers& buf, std::size_t b0, std::size_t b1) {
   return bound + static_cast<double>(b1 - b0 - near) * kTruncate;
 }
 
+// out[i] = |p[i] - c| for i in [b0, b1): the distances were the search's hottest loop (a
+// scalar square root per point, perf annotate on a table_1 frame), so where SSE2 is there two
+// are taken at once, each still the correctly rounded root of dx^2 + dy^2 as Eigen's norm()
+// gives it: the same doubles.
+void distancesFrom(const std::vector<Eigen::Vector2d>& p, const Eigen::Vector2d& c, std::size_t b0, std::size_t b1,
+                   std::vector<double>& out) {
+  std::size_t i = b0;
+#if defined(__SSE2__)
+  const __m128d cc = _mm_set_pd(c.y(), c.x());
+  for (; i + 2 <= b1; i += 2) {
+    const __m128d d0 = _mm_sub_pd(_mm_loadu_pd(p[i].data()), cc), d1 = _mm_sub_pd(_mm_loadu_pd(p[i + 1].data()), cc);
+    const __m128d s0 = _mm_mul_pd(d0, d0), s1 = _mm_mul_pd(d1, d1);
+    const __m128d sum = _mm_add_pd(_mm_unpacklo_pd(s0, s1), _mm_unpackhi_pd(s0, s1));
+    _mm_storeu_pd(out.data() + i, _mm_sqrt_pd(sum));
+  }
+#endif
+  for (; i < b1; ++i) out[i] = (p[i] - c).norm();
+}
+
 // Per-bin radius (median distance from c) and the mean truncated residual of the side points.
 // A search only needs to know that a centre is worse than its best so far: the sum only grows, so
 // it stops once it exceeds `give_up` (the mean), and the result is then some value > give_up.
@@ -86,9 +108,7 @@ double revolutionCost(const Side& s, int bins, const Eigen::Vector2d& c, CostBuf
   const double n = static_cast<double>(s.q.size());
   if (radii) radii->assign(static_cast<std::size_t>(bins), -1);
   buf.dist.resize(s.grouped.size());
-  auto distances = [&](std::size_t b0, std::size_t b1) {
-    for (std::size_t i = b0; i < b1; ++i) buf.dist[i] = (s.grouped[i] - c).norm();
-  };
+  auto distances = [&](std::size_t b0, std::size_t b1) { distancesFrom(s.grouped, c, b0, b1, buf.dist); };
   // Most centres of a search give up, and the medians' selection was most of their time (perf
   // samples on a table_1 frame): the bound lets them give up before it, most of them before the
   // distances of all bins. The sum of the exact bins so far and of the bound of the rest is at
