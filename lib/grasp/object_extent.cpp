@@ -232,40 +232,60 @@ Eigen::Vector2d searchAxis(const Side& s, int bins, CostBuffers& scratch) {
   return descend(fine, bins, best, 0.006, 0.001, scratch);
 }
 
+// The normal equations of the shared-centre fit, whose rows have three non-zeros (the centre's
+// two and the point's bin's): each entry summed on its own, in the points' order, so the same
+// doubles as adding each row's 3 x 3 outer product into the dense (2 + bins)^2 matrix, which had
+// made a wall or a window blind a second of ccvfh-grasp's time, and whose loads and stores of
+// the matrix in memory were most of the fit's time still (perf annotate on a table_1 frame).
+// The two halves of a symmetric pair are the same products (v_p v_q = v_q v_p exactly).
+struct NormalEquations {
+  double cc00 = 0, cc01 = 0, cc11 = 0, r0 = 0, r1 = 0;  // centre block and right-hand side
+  std::vector<double> cb0, cb1, bb, rb;                 // per bin: centre x / y with it, diagonal, right-hand side
+  explicit NormalEquations(int bins) : cb0(bins, 0.0), cb1(bins, 0.0), bb(bins, 0.0), rb(bins, 0.0) {}
+  void add(int bin, const Eigen::Vector3d& v, double rhs) {
+    const auto b = static_cast<std::size_t>(bin);
+    cc00 += v[0] * v[0], cc01 += v[0] * v[1], cb0[b] += v[0] * v[2], r0 += v[0] * rhs;
+    cc11 += v[1] * v[1], cb1[b] += v[1] * v[2], r1 += v[1] * rhs;
+    bb[b] += v[2] * v[2], rb[b] += v[2] * rhs;
+  }
+  // The dense system; an empty bin gets 1 on its diagonal (k_b = 0, unused).
+  void assemble(const std::vector<int>& count, Eigen::MatrixXd& ata, Eigen::VectorXd& atb) const {
+    ata.setZero();
+    ata(0, 0) = cc00, ata(0, 1) = ata(1, 0) = cc01, ata(1, 1) = cc11;
+    atb[0] = r0, atb[1] = r1;
+    for (std::size_t b = 0; b < bb.size(); ++b) {
+      const auto i = static_cast<Eigen::Index>(2 + b);
+      ata(0, i) = ata(i, 0) = cb0[b];
+      ata(1, i) = ata(i, 1) = cb1[b];
+      ata(i, i) = count[b] == 0 ? 1 : bb[b];
+      atb[i] = rb[b];
+    }
+  }
+};
+
 // Shared-centre circle fit of every height bin, the centre in closed form first (Kasa's algebraic
 // fit: |q|^2 = 2 c.q + k_b is linear in c and k_b = r_b^2 - |c|^2), then Gauss-Newton on the
 // geometric residual |q - c| - r_b. Returns the rms residual; `keep` masks outliers (a handle).
 double fitRevolution(const Side& s, const std::vector<char>& keep, int bins, Eigen::Vector2d& c,
                      std::vector<double>& r) {
   const int n = 2 + bins;
-  Eigen::MatrixXd ata = Eigen::MatrixXd::Zero(n, n);
-  Eigen::VectorXd atb = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd ata(n, n);
+  Eigen::VectorXd atb(n);
   std::vector<int> count(static_cast<std::size_t>(bins), 0);
-  // A point's row has three non-zeros (the centre's two and its bin's): its outer product is added
-  // as those 3 x 3 entries, not as a dense (2 + bins)^2 matrix, which had made a wall or a window
-  // blind a second of ccvfh-grasp's time.
-  auto add = [&](int bin, const Eigen::Vector3d& v, double rhs) {
-    const int idx[3] = {0, 1, 2 + bin};
-    for (int p = 0; p < 3; ++p) {
-      for (int q = 0; q < 3; ++q) ata(idx[p], idx[q]) += v[p] * v[q];
-      atb[idx[p]] += v[p] * rhs;
-    }
-  };
+  NormalEquations kasa(bins);
   for (std::size_t i = 0; i < s.q.size(); ++i) {
     if (!keep[i]) continue;
-    add(s.bin[i], Eigen::Vector3d(2 * s.q[i].x(), 2 * s.q[i].y(), 1), s.q[i].squaredNorm());
+    kasa.add(s.bin[i], Eigen::Vector3d(2 * s.q[i].x(), 2 * s.q[i].y(), 1), s.q[i].squaredNorm());
     ++count[static_cast<std::size_t>(s.bin[i])];
   }
-  for (int b = 0; b < bins; ++b)
-    if (count[static_cast<std::size_t>(b)] == 0) ata(2 + b, 2 + b) = 1;  // empty bin: k_b = 0, unused
+  kasa.assemble(count, ata, atb);
   Eigen::VectorXd x = ata.ldlt().solve(atb);
   c = x.head<2>();
   r.assign(static_cast<std::size_t>(bins), 0);
   for (int b = 0; b < bins; ++b) r[static_cast<std::size_t>(b)] = std::sqrt(std::max(0.0, x[2 + b] + c.squaredNorm()));
   double rms = 0;
   for (int it = 0; it < 8; ++it) {
-    ata.setZero();
-    atb.setZero();
+    NormalEquations gn(bins);
     double ss = 0;
     std::size_t m = 0;
     for (std::size_t i = 0; i < s.q.size(); ++i) {
@@ -273,13 +293,12 @@ double fitRevolution(const Side& s, const std::vector<char>& keep, int bins, Eig
       const Eigen::Vector2d d = s.q[i] - c;
       const double len = std::max(d.norm(), 1e-9);
       const double e = len - r[static_cast<std::size_t>(s.bin[i])];
-      add(s.bin[i], Eigen::Vector3d(-d.x() / len, -d.y() / len, -1), -e);
+      gn.add(s.bin[i], Eigen::Vector3d(-d.x() / len, -d.y() / len, -1), -e);
       ss += e * e;
       ++m;
     }
     rms = m ? std::sqrt(ss / static_cast<double>(m)) : 0;
-    for (int b = 0; b < bins; ++b)
-      if (count[static_cast<std::size_t>(b)] == 0) ata(2 + b, 2 + b) = 1;
+    gn.assemble(count, ata, atb);
     const Eigen::VectorXd step = ata.ldlt().solve(atb);
     if (!step.allFinite()) break;
     c += step.head<2>();
