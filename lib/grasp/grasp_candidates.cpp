@@ -164,7 +164,22 @@ void checkCandidate(GraspCandidate& c, const GraspScene& scene, const Gripper& g
                " behind it";
     return;
   }
+  // A point farther from the middle of the swept boxes' hull than its half diagonal is in none of
+  // them: most obstacles (within the search's reach of the object) are, and the test in the base
+  // frame spares them the transform, which had been most of the checks' time (perf annotate on a
+  // table_1 frame). The bound's 1 um is many orders beyond the rounding of either frame, so no
+  // point inside a box is skipped and the count is the same.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
+  for (const ToolBox& b : boxes) {
+    lo = lo.cwiseMin(b.min - Eigen::Vector3d(0, 0, approach_offset));
+    hi = hi.cwiseMax(b.max);
+  }
+  lo.array() -= options.collision_margin;
+  hi.array() += options.collision_margin;
+  const Eigen::Vector3d middle = c.pose * ((lo + hi) / 2);
+  const double bound = (hi - lo).norm() / 2 + 1e-6;
   for (const auto& p : scene.obstacles) {
+    if ((p - middle).squaredNorm() > bound * bound) continue;
     const Eigen::Vector3d t = inv * p;
     for (const ToolBox& b : boxes)
       if (inSweptBox(t, b, approach_offset, options.collision_margin)) {
