@@ -217,9 +217,17 @@ void addObstacles(GraspScene& g, const SegmentedScene& scene, std::size_t k, con
   const double sign = g.up == geometry.up ? 1 : g.up == -geometry.up ? -1 : 0;
   const double band = options.candidates.table_band;
   const Eigen::Isometry3d& T = robot.camera_to_base;
+  // A point out of reach is refused by add(); measured in the camera frame (camera_to_base is a
+  // rotation to rounding, robot_model.cpp), most of a frame's points are refused before their
+  // transform, which had been most of the gathering's time. The 1 um is many orders beyond the
+  // rounding of either frame, so every point add() keeps is still measured there.
+  const Eigen::Vector3d grasp_camera = T.inverse() * g.grasp_point;
+  const double out_of_reach = (reach + 1e-6) * (reach + 1e-6);
   for (std::size_t i = 0; i < scene.scene_points.size(); ++i) {
     if (scene.owner[i] == object.id) continue;
-    const Eigen::Vector3d q = T * scene.scene_points[i].cast<double>();
+    const Eigen::Vector3d p = scene.scene_points[i].cast<double>();
+    if ((p - grasp_camera).squaredNorm() > out_of_reach) continue;
+    const Eigen::Vector3d q = T * p;
     if (sign != 0 && sign * (geometry.up.dot(q) + geometry.offset) <= band) continue;
     add(q);
   }
