@@ -1,6 +1,7 @@
 #include "grasp/object_extent.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -316,15 +317,35 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
 
 constexpr double kMinSpan = 70 * kPi / 180;  // rad
 
-// The angle the points cover around c: a full turn less the widest gap between them.
-double angularSpan(const std::vector<Eigen::Vector2d>& q, const Eigen::Vector2d& c) {
-  if (q.size() < 2) return 0;
+// Whether the points cover less than kMinSpan around c: a full turn less the widest gap between
+// their angles. Sorting the angles was a few per cent of planning (perf samples on a table_1
+// frame), so they are first marked in 5-degree sectors: a gap wider than a full turn less
+// kMinSpan (290 degrees, 58 sectors) leaves all the sectors strictly between its two ends empty
+// (the sector only grows with the angle), at least 58 - 3 in a row (a partial sector at each end,
+// one lost to the clamp at +pi); with fewer there is no such gap, and the span is wider. Only
+// otherwise are the angles sorted and the gap measured, as ever.
+bool spansLessThanMinimum(const std::vector<Eigen::Vector2d>& q, const Eigen::Vector2d& c) {
+  if (q.size() < 2) return 0 < kMinSpan;
   std::vector<double> a;
+  a.reserve(q.size());
   for (const auto& p : q) a.push_back(std::atan2(p.y() - c.y(), p.x() - c.x()));
+  constexpr int kSectors = 72;
+  constexpr int kEmptyInGap = static_cast<int>((2 * kPi - kMinSpan) / (2 * kPi) * kSectors) - 3;
+  std::array<bool, kSectors> seen{};
+  for (double x : a) {
+    const int k = static_cast<int>((x + kPi) / (2 * kPi) * kSectors);  // atan2 is within [-pi, pi]
+    seen[static_cast<std::size_t>(std::clamp(k, 0, kSectors - 1))] = true;
+  }
+  int run = 0, longest = 0;
+  for (int k = 0; k < 2 * kSectors && longest < kSectors; ++k) {  // twice round: a run may wrap
+    run = seen[static_cast<std::size_t>(k % kSectors)] ? 0 : run + 1;
+    longest = std::max(longest, run);
+  }
+  if (longest < kEmptyInGap) return false;
   std::sort(a.begin(), a.end());
   double gap = a.front() + 2 * kPi - a.back();
   for (std::size_t i = 1; i < a.size(); ++i) gap = std::max(gap, a[i] - a[i - 1]);
-  return 2 * kPi - gap;
+  return 2 * kPi - gap < kMinSpan;
 }
 
 // Andrew's monotone chain.
@@ -520,7 +541,7 @@ ObjectExtent estimateObjectExtent(const std::vector<Eigen::Vector3d>& points, co
   // The side points of a body seen from outside wrap around its axis (half of it, less where a
   // neighbour hides some); a flat face fitted by a wide circle spans a narrow angle of it (a box
   // seen face on).
-  if (rev_ok && angularSpan(side.q, c) < kMinSpan) rev_ok = false;
+  if (rev_ok && spansLessThanMinimum(side.q, c)) rev_ok = false;
 
   if (rev_ok && rev_cost <= box_cost) {
     x.shape = "revolution";
