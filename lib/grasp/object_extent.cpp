@@ -1,9 +1,13 @@
 #include "grasp/object_extent.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <Eigen/Dense>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "io/math_constants.hpp"
 
@@ -76,6 +80,25 @@ double residualBound(CostBuffers& buf, std::size_t b0, std::size_t b1) {
   return bound + static_cast<double>(b1 - b0 - near) * kTruncate;
 }
 
+// out[i] = |p[i] - c| for i in [b0, b1): the distances were the search's hottest loop (a
+// scalar square root per point, perf annotate on a table_1 frame), so where SSE2 is there two
+// are taken at once, each still the correctly rounded root of dx^2 + dy^2 as Eigen's norm()
+// gives it: the same doubles.
+void distancesFrom(const std::vector<Eigen::Vector2d>& p, const Eigen::Vector2d& c, std::size_t b0, std::size_t b1,
+                   std::vector<double>& out) {
+  std::size_t i = b0;
+#if defined(__SSE2__)
+  const __m128d cc = _mm_set_pd(c.y(), c.x());
+  for (; i + 2 <= b1; i += 2) {
+    const __m128d d0 = _mm_sub_pd(_mm_loadu_pd(p[i].data()), cc), d1 = _mm_sub_pd(_mm_loadu_pd(p[i + 1].data()), cc);
+    const __m128d s0 = _mm_mul_pd(d0, d0), s1 = _mm_mul_pd(d1, d1);
+    const __m128d sum = _mm_add_pd(_mm_unpacklo_pd(s0, s1), _mm_unpackhi_pd(s0, s1));
+    _mm_storeu_pd(out.data() + i, _mm_sqrt_pd(sum));
+  }
+#endif
+  for (; i < b1; ++i) out[i] = (p[i] - c).norm();
+}
+
 // Per-bin radius (median distance from c) and the mean truncated residual of the side points.
 // A search only needs to know that a centre is worse than its best so far: the sum only grows, so
 // it stops once it exceeds `give_up` (the mean), and the result is then some value > give_up.
@@ -86,9 +109,7 @@ double revolutionCost(const Side& s, int bins, const Eigen::Vector2d& c, CostBuf
   const double n = static_cast<double>(s.q.size());
   if (radii) radii->assign(static_cast<std::size_t>(bins), -1);
   buf.dist.resize(s.grouped.size());
-  auto distances = [&](std::size_t b0, std::size_t b1) {
-    for (std::size_t i = b0; i < b1; ++i) buf.dist[i] = (s.grouped[i] - c).norm();
-  };
+  auto distances = [&](std::size_t b0, std::size_t b1) { distancesFrom(s.grouped, c, b0, b1, buf.dist); };
   // Most centres of a search give up, and the medians' selection was most of their time (perf
   // samples on a table_1 frame): the bound lets them give up before it, most of them before the
   // distances of all bins. The sum of the exact bins so far and of the bound of the rest is at
@@ -212,40 +233,60 @@ Eigen::Vector2d searchAxis(const Side& s, int bins, CostBuffers& scratch) {
   return descend(fine, bins, best, 0.006, 0.001, scratch);
 }
 
+// The normal equations of the shared-centre fit, whose rows have three non-zeros (the centre's
+// two and the point's bin's): each entry summed on its own, in the points' order, so the same
+// doubles as adding each row's 3 x 3 outer product into the dense (2 + bins)^2 matrix, which had
+// made a wall or a window blind a second of ccvfh-grasp's time, and whose loads and stores of
+// the matrix in memory were most of the fit's time still (perf annotate on a table_1 frame).
+// The two halves of a symmetric pair are the same products (v_p v_q = v_q v_p exactly).
+struct NormalEquations {
+  double cc00 = 0, cc01 = 0, cc11 = 0, r0 = 0, r1 = 0;  // centre block and right-hand side
+  std::vector<double> cb0, cb1, bb, rb;                 // per bin: centre x / y with it, diagonal, right-hand side
+  explicit NormalEquations(int bins) : cb0(bins, 0.0), cb1(bins, 0.0), bb(bins, 0.0), rb(bins, 0.0) {}
+  void add(int bin, const Eigen::Vector3d& v, double rhs) {
+    const auto b = static_cast<std::size_t>(bin);
+    cc00 += v[0] * v[0], cc01 += v[0] * v[1], cb0[b] += v[0] * v[2], r0 += v[0] * rhs;
+    cc11 += v[1] * v[1], cb1[b] += v[1] * v[2], r1 += v[1] * rhs;
+    bb[b] += v[2] * v[2], rb[b] += v[2] * rhs;
+  }
+  // The dense system; an empty bin gets 1 on its diagonal (k_b = 0, unused).
+  void assemble(const std::vector<int>& count, Eigen::MatrixXd& ata, Eigen::VectorXd& atb) const {
+    ata.setZero();
+    ata(0, 0) = cc00, ata(0, 1) = ata(1, 0) = cc01, ata(1, 1) = cc11;
+    atb[0] = r0, atb[1] = r1;
+    for (std::size_t b = 0; b < bb.size(); ++b) {
+      const auto i = static_cast<Eigen::Index>(2 + b);
+      ata(0, i) = ata(i, 0) = cb0[b];
+      ata(1, i) = ata(i, 1) = cb1[b];
+      ata(i, i) = count[b] == 0 ? 1 : bb[b];
+      atb[i] = rb[b];
+    }
+  }
+};
+
 // Shared-centre circle fit of every height bin, the centre in closed form first (Kasa's algebraic
 // fit: |q|^2 = 2 c.q + k_b is linear in c and k_b = r_b^2 - |c|^2), then Gauss-Newton on the
 // geometric residual |q - c| - r_b. Returns the rms residual; `keep` masks outliers (a handle).
 double fitRevolution(const Side& s, const std::vector<char>& keep, int bins, Eigen::Vector2d& c,
                      std::vector<double>& r) {
   const int n = 2 + bins;
-  Eigen::MatrixXd ata = Eigen::MatrixXd::Zero(n, n);
-  Eigen::VectorXd atb = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd ata(n, n);
+  Eigen::VectorXd atb(n);
   std::vector<int> count(static_cast<std::size_t>(bins), 0);
-  // A point's row has three non-zeros (the centre's two and its bin's): its outer product is added
-  // as those 3 x 3 entries, not as a dense (2 + bins)^2 matrix, which had made a wall or a window
-  // blind a second of ccvfh-grasp's time.
-  auto add = [&](int bin, const Eigen::Vector3d& v, double rhs) {
-    const int idx[3] = {0, 1, 2 + bin};
-    for (int p = 0; p < 3; ++p) {
-      for (int q = 0; q < 3; ++q) ata(idx[p], idx[q]) += v[p] * v[q];
-      atb[idx[p]] += v[p] * rhs;
-    }
-  };
+  NormalEquations kasa(bins);
   for (std::size_t i = 0; i < s.q.size(); ++i) {
     if (!keep[i]) continue;
-    add(s.bin[i], Eigen::Vector3d(2 * s.q[i].x(), 2 * s.q[i].y(), 1), s.q[i].squaredNorm());
+    kasa.add(s.bin[i], Eigen::Vector3d(2 * s.q[i].x(), 2 * s.q[i].y(), 1), s.q[i].squaredNorm());
     ++count[static_cast<std::size_t>(s.bin[i])];
   }
-  for (int b = 0; b < bins; ++b)
-    if (count[static_cast<std::size_t>(b)] == 0) ata(2 + b, 2 + b) = 1;  // empty bin: k_b = 0, unused
+  kasa.assemble(count, ata, atb);
   Eigen::VectorXd x = ata.ldlt().solve(atb);
   c = x.head<2>();
   r.assign(static_cast<std::size_t>(bins), 0);
   for (int b = 0; b < bins; ++b) r[static_cast<std::size_t>(b)] = std::sqrt(std::max(0.0, x[2 + b] + c.squaredNorm()));
   double rms = 0;
   for (int it = 0; it < 8; ++it) {
-    ata.setZero();
-    atb.setZero();
+    NormalEquations gn(bins);
     double ss = 0;
     std::size_t m = 0;
     for (std::size_t i = 0; i < s.q.size(); ++i) {
@@ -253,13 +294,12 @@ double fitRevolution(const Side& s, const std::vector<char>& keep, int bins, Eig
       const Eigen::Vector2d d = s.q[i] - c;
       const double len = std::max(d.norm(), 1e-9);
       const double e = len - r[static_cast<std::size_t>(s.bin[i])];
-      add(s.bin[i], Eigen::Vector3d(-d.x() / len, -d.y() / len, -1), -e);
+      gn.add(s.bin[i], Eigen::Vector3d(-d.x() / len, -d.y() / len, -1), -e);
       ss += e * e;
       ++m;
     }
     rms = m ? std::sqrt(ss / static_cast<double>(m)) : 0;
-    for (int b = 0; b < bins; ++b)
-      if (count[static_cast<std::size_t>(b)] == 0) ata(2 + b, 2 + b) = 1;
+    gn.assemble(count, ata, atb);
     const Eigen::VectorXd step = ata.ldlt().solve(atb);
     if (!step.allFinite()) break;
     c += step.head<2>();
@@ -277,15 +317,35 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
 
 constexpr double kMinSpan = 70 * kPi / 180;  // rad
 
-// The angle the points cover around c: a full turn less the widest gap between them.
-double angularSpan(const std::vector<Eigen::Vector2d>& q, const Eigen::Vector2d& c) {
-  if (q.size() < 2) return 0;
+// Whether the points cover less than kMinSpan around c: a full turn less the widest gap between
+// their angles. Sorting the angles was a few per cent of planning (perf samples on a table_1
+// frame), so they are first marked in 5-degree sectors: a gap wider than a full turn less
+// kMinSpan (290 degrees, 58 sectors) leaves all the sectors strictly between its two ends empty
+// (the sector only grows with the angle), at least 58 - 3 in a row (a partial sector at each end,
+// one lost to the clamp at +pi); with fewer there is no such gap, and the span is wider. Only
+// otherwise are the angles sorted and the gap measured, as ever.
+bool spansLessThanMinimum(const std::vector<Eigen::Vector2d>& q, const Eigen::Vector2d& c) {
+  if (q.size() < 2) return 0 < kMinSpan;
   std::vector<double> a;
+  a.reserve(q.size());
   for (const auto& p : q) a.push_back(std::atan2(p.y() - c.y(), p.x() - c.x()));
+  constexpr int kSectors = 72;
+  constexpr int kEmptyInGap = static_cast<int>((2 * kPi - kMinSpan) / (2 * kPi) * kSectors) - 3;
+  std::array<bool, kSectors> seen{};
+  for (double x : a) {
+    const int k = static_cast<int>((x + kPi) / (2 * kPi) * kSectors);  // atan2 is within [-pi, pi]
+    seen[static_cast<std::size_t>(std::clamp(k, 0, kSectors - 1))] = true;
+  }
+  int run = 0, longest = 0;
+  for (int k = 0; k < 2 * kSectors && longest < kSectors; ++k) {  // twice round: a run may wrap
+    run = seen[static_cast<std::size_t>(k % kSectors)] ? 0 : run + 1;
+    longest = std::max(longest, run);
+  }
+  if (longest < kEmptyInGap) return false;
   std::sort(a.begin(), a.end());
   double gap = a.front() + 2 * kPi - a.back();
   for (std::size_t i = 1; i < a.size(); ++i) gap = std::max(gap, a[i] - a[i - 1]);
-  return 2 * kPi - gap;
+  return 2 * kPi - gap < kMinSpan;
 }
 
 // Andrew's monotone chain.
@@ -481,7 +541,7 @@ ObjectExtent estimateObjectExtent(const std::vector<Eigen::Vector3d>& points, co
   // The side points of a body seen from outside wrap around its axis (half of it, less where a
   // neighbour hides some); a flat face fitted by a wide circle spans a narrow angle of it (a box
   // seen face on).
-  if (rev_ok && angularSpan(side.q, c) < kMinSpan) rev_ok = false;
+  if (rev_ok && spansLessThanMinimum(side.q, c)) rev_ok = false;
 
   if (rev_ok && rev_cost <= box_cost) {
     x.shape = "revolution";
