@@ -116,7 +116,9 @@ TEST(RgbdPair, WithoutColourThePointsAreTheSameAndWhite) {
   for (std::size_t i = 0; i < full.cloud->size(); ++i) {
     const auto &a = (*full.cloud)[i], &b = (*bare.cloud)[i];
     EXPECT_EQ(std::isnan(a.z), std::isnan(b.z));
-    if (!std::isnan(a.z)) EXPECT_TRUE(a.x == b.x && a.y == b.y && a.z == b.z);
+    if (!std::isnan(a.z)) {
+      EXPECT_TRUE(a.x == b.x && a.y == b.y && a.z == b.z);
+    }
     EXPECT_TRUE(b.r == 255 && b.g == 255 && b.b == 255);
   }
   // The colour image is not read at all: a damaged one does not matter.
