@@ -86,10 +86,9 @@ void loadScenePoints(SegmentedScene& scene, const std::string& cloud = "");
 struct SceneGeometry {
   std::vector<ObjectExtent> extents;
   // The scene's points are taken to the base frame (the robot's camera_to_base), and their
-  // heights above the support plane
-  // along `up` measured (as ObjectExtent::heightOf does), as each object's obstacles are
-  // gathered: stored for the whole frame, they were 10 MB of fresh pages, whose zeroing had cost
-  // more than the arithmetic.
+  // heights above the support plane along `up` measured (as ObjectExtent::heightOf does), as each
+  // object's obstacles are gathered: stored for the whole frame, they were 10 MB of fresh pages,
+  // whose zeroing had cost more than the arithmetic.
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   double offset = 0;  // the height of a base-frame point q is up . q + offset
   std::vector<std::vector<Eigen::Vector3d>> solid_samples;

@@ -43,10 +43,10 @@ Segmentation segmentOnSupport(const io::Cloud& cloud, const SegmentOptions& opt,
   // the other on one core.
   NormalImage normals;
   NormalRows rows;
-  std::future<void> normals_job = std::async(work.normals_beside_links ? std::launch::async : std::launch::deferred, [&] {
-    computeNormals(cloud, opt.normal_window, keep, opt.normal_window + 1, normals, rows);
-  });
-  if (!work.normals_beside_links) normals_job.wait();
+  auto computeAll = [&] { computeNormals(cloud, opt.normal_window, keep, opt.normal_window + 1, normals, rows); };
+  std::future<void> normals_job;
+  if (work.normals_beside_links) normals_job = std::async(std::launch::async, computeAll);
+  else computeAll();
   LinkOptions lo;
   lo.cluster_tolerance = opt.cluster_tolerance;
   lo.concave_cos = std::cos(opt.concave_angle_deg * static_cast<float>(M_PI) / 180.0f);
@@ -56,7 +56,7 @@ Segmentation segmentOnSupport(const io::Cloud& cloud, const SegmentOptions& opt,
   std::vector<std::pair<int, int>> creases;
   std::vector<std::vector<int>> parts =
       connectedParts(cloud, keep, normals, lo, &creases, work.normals_beside_links ? &rows : nullptr);
-  normals_job.get();
+  if (normals_job.valid()) normals_job.get();
   if (seg.support)
     parts = rejoinStandingParts(cloud, std::move(parts), creases, seg.support->coefficients, kStandingHeight,
                                 &normals);

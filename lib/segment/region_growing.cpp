@@ -66,7 +66,8 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
   for (int v = 0; v < h; ++v) {
     // The lowest row a crease test of row v reads. The links are faster than the normals: waiting
     // for each row put this thread to sleep and woke it once per row, so it waits for a band.
-    if (rows && rows->done() < std::min(h - 1, v + 1 + opt.offset)) rows->waitFor(std::min(h - 1, v + 1 + opt.offset + kBand));
+    const int needed = std::min(h - 1, v + 1 + opt.offset);
+    if (rows && rows->done() < needed) rows->waitFor(std::min(h - 1, needed + kBand));
     const char* row = keep.data() + static_cast<std::size_t>(v) * w;
     for (int u = nextSet(row, 0, w); u < w; u = nextSet(row, u + 1, w)) {
       const int i = v * w + u;

@@ -38,6 +38,10 @@ void SceneBatchOptions::check() const {
   if (jobs < 1 || jobs > 256) throw io::InputError("--jobs must be in [1, 256]");
 }
 
+bool oneSceneAtATime(const std::vector<SceneJob>& jobs, const SceneBatchOptions& batch) {
+  return jobs.size() == 1 || batch.jobs == 1;
+}
+
 std::vector<SceneOutcome> segmentScenes(const std::vector<SceneJob>& jobs, const SegmentOptions& opt,
                                         const SceneBatchOptions& batch, const io::ProgressCallback& progress) {
   opt.check();
@@ -47,7 +51,7 @@ std::vector<SceneOutcome> segmentScenes(const std::vector<SceneJob>& jobs, const
   if (std::any_of(jobs.begin(), jobs.end(), [](const SceneJob& j) { return !j.overlay.empty(); })) overlayModule();
   std::vector<SceneOutcome> out(jobs.size());
   SceneWork work;
-  work.normals_beside_links = jobs.size() == 1 || batch.jobs == 1;  // one scene at a time
+  work.normals_beside_links = oneSceneAtATime(jobs, batch);
   io::parallelFor(jobs.size(), static_cast<int>(batch.jobs), [&](std::size_t i) {
     SceneOutcome& o = out[i];
     o.scene = jobs[i].scene.string();

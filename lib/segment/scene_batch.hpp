@@ -46,6 +46,10 @@ struct SceneOutcome {
   std::vector<std::string> warnings;  // from segmentScene
 };
 
+// Whether the jobs' scenes are segmented one at a time (one job, or one worker): then a scene's
+// threads have the machine to themselves (SceneWork, and ccvfh-segment's one-frame heap).
+bool oneSceneAtATime(const std::vector<SceneJob>& jobs, const SceneBatchOptions& batch);
+
 // Loads, segments and writes every job. A scene that cannot be read or segmented is an outcome
 // with its one-line error (strict: an InputError for the first such scene in input order).
 std::vector<SceneOutcome> segmentScenes(const std::vector<SceneJob>& jobs, const SegmentOptions& opt,

@@ -35,9 +35,6 @@ struct Segmentation {
   std::vector<std::string> warnings;   // for the tool to log (no plane, no object, fallback)
 };
 
-// Segments `cloud` (organised or not, NaN points allowed). Throws io::InputError when the cloud
-// has no finite point in the region of interest... only when it has no finite point at all;
-// an empty region or a scene without plane or object is a result with a warning.
 // How one scene's work is spread over threads, never what it finds: the result is the same.
 struct SceneWork {
   // "organized": the normals on a thread of their own, beside the links that read them. For a
@@ -45,6 +42,10 @@ struct SceneWork {
   // more than they save (150 Table II scenes with --jobs 2: 774 -> 890 ms).
   bool normals_beside_links = false;
 };
+
+// Segments `cloud` (organised or not, NaN points allowed). Throws io::InputError when the cloud
+// has no finite point in the region of interest... only when it has no finite point at all;
+// an empty region or a scene without plane or object is a result with a warning.
 Segmentation segmentScene(const io::Cloud& cloud, const SegmentOptions& opt, const SceneWork& work = {});
 
 // Per-point labels: 0 = not an object, k = object k; the input's width, height and order.

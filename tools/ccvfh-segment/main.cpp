@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     auto jobs = ccvfh::segment::sceneJobs(scenes, output, overlay);
     if (jobs.size() > 1 && !rgbd.depth.empty()) throw ccvfh::io::InputError("--depth names one depth image: give one scene");
     if (part) jobs = ccvfh::segment::shardJobs(std::move(jobs), *part);
-    if (jobs.size() == 1 || batch.jobs == 1) ccvfh::tools::setUpForOneFrame();
+    if (ccvfh::segment::oneSceneAtATime(jobs, batch)) ccvfh::tools::setUpForOneFrame();
     ccvfh::tools::ProgressBar bar("segment");
     const auto outcomes = ccvfh::segment::segmentScenes(jobs, opt, batch, jobs.size() > 1 ? bar.callback() : nullptr);
     bar.finish();
