@@ -67,6 +67,8 @@ find_library(MATIO_LIBRARY NAMES matio REQUIRED)
 # PCD "binary_compressed" is LZF; Debian's liblzf-dev has neither a CMake config nor pkg-config.
 find_path(LZF_INCLUDE_DIR liblzf/lzf.h REQUIRED)
 find_library(LZF_LIBRARY NAMES lzf REQUIRED)
+# xxHash (libxxhash-dev), compiled in from its header (XXH_INLINE_ALL): no library to load.
+find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
 
 # PCL's config exports include dirs and definitions as variables, not as a target. We link the
 # PCL modules we use by name rather than ${PCL_LIBRARIES}, which also drags in VTK, OpenNI and

@@ -15,6 +15,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libspdlog-dev
   libpng-dev libjpeg62-turbo-dev libmatio-dev   # RGB-D pairs (PNG/JPEG) and Washington Scenes .mat labels
   liblzf-dev                                    # PCD binary_compressed
+  libxxhash-dev                                 # XXH3: the model cache's check of model.yml
   libgtest-dev libbenchmark-dev
   liborocos-kdl-dev             # KDL: IK baseline in bench/grasp and FK cross-check in tests/lib/grasp
 )

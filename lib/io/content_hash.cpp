@@ -2,6 +2,9 @@
 
 #include <cstdio>
 
+#define XXH_INLINE_ALL
+#include <xxhash.h>
+
 namespace ccvfh::io {
 
 std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t h) {
@@ -12,6 +15,8 @@ std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t h) {
   }
   return h;
 }
+
+std::uint64_t xxh3_64(const void* data, std::size_t size) { return XXH3_64bits(data, size); }
 
 std::string hex64(std::uint64_t v) {
   char hex[17];

@@ -1,6 +1,7 @@
-// loadClassifier: the checks every model file gets, then its cache or, without a sound one,
-// OpenCV's parse of the text in the module libccvfh_learn_opencv.so (model_reader_module.hpp), so
-// that a classify with a cache loads no OpenCV at all.
+// loadClassifier: the model file's cache when it names this very text (svm_model_cache.hpp) or,
+// without a sound one, the checks every other model file gets and OpenCV's parse of the text in
+// the module libccvfh_learn_opencv.so (model_reader_module.hpp), so that a classify with a cache
+// loads no OpenCV at all.
 #include <algorithm>
 #include <optional>
 
@@ -17,13 +18,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // The cache beside the model, when there is a sound one of this very text (svm_model_cache.hpp).
-std::optional<SvmClassifier> readCache(const fs::path& path, std::uint64_t size, std::uint64_t hash) {
+std::optional<SvmClassifier> readCache(const fs::path& path, std::string_view text) {
   const fs::path cache = modelCachePath(path);
   std::error_code ec;
   if (!fs::is_regular_file(cache, ec)) return std::nullopt;
   try {
     const io::MappedFile bytes(cache, "model cache");
-    return parseModelCache(bytes.bytes(), size, hash);
+    return parseModelCache(bytes.bytes(), text);
   } catch (const io::InputError&) {
     return std::nullopt;
   }
@@ -35,12 +36,8 @@ SvmClassifier readClassifierFile(const fs::path& path) {
   if (!fs::is_regular_file(path, ec)) throw io::InputError(path, "is not a file", "give the model file, not a folder");
   const io::MappedFile file(path, "model file");
   const std::string_view text = file.bytes();
+  if (std::optional<SvmClassifier> cached = readCache(path, text)) return std::move(*cached);
   const std::uint64_t file_hash = checkModelChecksum(text, path);
-  if (std::optional<SvmClassifier> cached = readCache(path, text.size(), file_hash)) {
-    cached->file_size = text.size();
-    cached->file_fnv1a64 = file_hash;
-    return std::move(*cached);
-  }
   SvmClassifier m = modelReaderModule().read(text, path);
   m.file_size = text.size();
   m.file_fnv1a64 = file_hash;

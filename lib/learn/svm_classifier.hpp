@@ -71,7 +71,7 @@ struct SvmClassifier {
   SvmDecision decision;
   std::shared_ptr<cv::ml::SVM> svm;
   // Set by loadClassifier: the file's size and the FNV-1a of its bytes (io/content_hash.hpp), found
-  // with its checksum, so that a report names the model without reading and hashing it again.
+  // with its checksum or kept in its cache, so that a report names the model without hashing it again.
   std::uintmax_t file_size = 0;
   std::uint64_t file_fnv1a64 = 0;
 

@@ -1,6 +1,7 @@
 #include "learn/svm_model_cache.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstring>
 
 #include <nlohmann/json.hpp>
@@ -11,8 +12,8 @@ namespace ccvfh::learn {
 namespace {
 using nlohmann::json;
 
-const char* const kFormat = "ccvfh-model-cache/1";
-const char kMagic[] = "ccvfhMC1";
+const char* const kFormat = "ccvfh-model-cache/2";
+const char kMagic[] = "ccvfhMC2";
 
 // The large matrices (support vectors, novelty references: some 150,000 floats) go after the
 // CBOR document as raw little-endian IEEE 754 arrays, which the document points to by offset and
@@ -152,40 +153,49 @@ bool sound(const SvmClassifier& m) {
 std::filesystem::path modelCachePath(const std::filesystem::path& model) { return model.string() + ".cbor"; }
 
 // The layout: the 8 bytes of kMagic, the CBOR document's length (8 bytes, little-endian), the
-// document, the raw arrays, and last the FNV-1a of everything before it (8 bytes), so that damage
+// document, the raw arrays, and last the XXH3-64 of everything before it (8 bytes), so that damage
 // inside an array, which no structural check could see, is noticed too.
-std::string modelCacheBytes(const SvmClassifier& m, std::uint64_t size, std::uint64_t fnv1a64) {
+std::string modelCacheBytes(const SvmClassifier& m, std::string_view text) {
   Arrays arrays;
   json doc = modelJson(m, arrays);
   doc["format"] = kFormat;
-  doc["model_text"] = {{"size", size}, {"fnv1a64", io::hex64(fnv1a64)}};
+  doc["model_text"] = {{"size", text.size()},
+                       {"fnv1a64", io::hex64(io::fnv1a64(text.data(), text.size()))},
+                       {"xxh3_64", io::hex64(io::xxh3_64(text.data(), text.size()))}};
   const std::vector<std::uint8_t> cbor = json::to_cbor(doc);
   std::string out(kMagic, sizeof kMagic - 1);
   const std::uint64_t length = cbor.size();
   out.append(reinterpret_cast<const char*>(&length), sizeof length);
   out.append(cbor.begin(), cbor.end());
   out += arrays.bytes;
-  const std::uint64_t h = io::fnv1a64(out.data(), out.size());
+  const std::uint64_t h = io::xxh3_64(out.data(), out.size());
   out.append(reinterpret_cast<const char*>(&h), sizeof h);
   return out;
 }
 
-std::optional<SvmClassifier> parseModelCache(std::string_view bytes, std::uint64_t size, std::uint64_t fnv1a64) {
+std::optional<SvmClassifier> parseModelCache(std::string_view bytes, std::string_view text) {
   const std::size_t head = sizeof kMagic - 1 + sizeof(std::uint64_t);
   if (bytes.size() < head + sizeof(std::uint64_t) || bytes.substr(0, sizeof kMagic - 1) != kMagic) return std::nullopt;
   std::uint64_t length = 0, stored = 0;
   std::memcpy(&length, bytes.data() + sizeof kMagic - 1, sizeof length);
   std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
   const std::string_view body = bytes.substr(0, bytes.size() - sizeof stored);
-  if (length > body.size() - head || io::fnv1a64(body.data(), body.size()) != stored) return std::nullopt;
+  if (length > body.size() - head || io::xxh3_64(body.data(), body.size()) != stored) return std::nullopt;
   try {
     const json doc = json::from_cbor(body.begin() + head, body.begin() + head + static_cast<std::ptrdiff_t>(length));
     if (doc.at("format").get<std::string>() != kFormat) return std::nullopt;
-    const json& text = doc.at("model_text");
-    if (text.at("size").get<std::uint64_t>() != size || text.at("fnv1a64").get<std::string>() != io::hex64(fnv1a64))
+    const json& record = doc.at("model_text");
+    if (record.at("size").get<std::uint64_t>() != text.size() ||
+        record.at("xxh3_64").get<std::string>() != io::hex64(io::xxh3_64(text.data(), text.size())))
+      return std::nullopt;
+    const std::string fnv = record.at("fnv1a64").get<std::string>();
+    std::uint64_t file_fnv = 0;
+    if (std::from_chars(fnv.data(), fnv.data() + fnv.size(), file_fnv, 16).ptr != fnv.data() + fnv.size())
       return std::nullopt;
     SvmClassifier m = modelOf(doc, body.substr(head + length));
     if (!sound(m)) return std::nullopt;
+    m.file_size = text.size();
+    m.file_fnv1a64 = file_fnv;
     return m;
   } catch (const std::exception&) {  // nlohmann's parse and type errors, a bad kernel name, an array out of the file
     return std::nullopt;

@@ -4,8 +4,10 @@
 // model.yml that ccvfh-train writes. Reading model.yml is OpenCV's YAML/JSON parse of some
 // 300,000 numbers, most of ccvfh-eval classify's time on a frame; the cache gives the same
 // numbers, bit for bit, in a fraction of it. It names the model text it was made from (size and
-// FNV-1a): a cache of any other text, a damaged one or none at all is ignored and model.yml is
-// read, so the model file alone is always enough (docs/learn.md, "model.yml layout").
+// XXH3-64): a cache of any other text, a damaged one or none at all is ignored and model.yml is
+// read, so the model file alone is always enough (docs/learn.md, "model.yml layout"). The text
+// that ccvfh-train checked needs no second check of its FNV-1a checksum when it is, byte for
+// byte, the text the cache names: the cache keeps that FNV-1a for the reports.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -18,11 +20,11 @@ namespace ccvfh::learn {
 
 std::filesystem::path modelCachePath(const std::filesystem::path& model);
 
-// The cache of `m`, whose model text has `size` bytes and FNV-1a `fnv1a64`.
-std::string modelCacheBytes(const SvmClassifier& m, std::uint64_t size, std::uint64_t fnv1a64);
+// The cache of `m`, whose model.yml holds `text`.
+std::string modelCacheBytes(const SvmClassifier& m, std::string_view text);
 
-// The model in `bytes` when they are a sound cache of the text of `size` bytes and FNV-1a
-// `fnv1a64`; nothing otherwise. The model has no OpenCV `svm`, only its decision.
-std::optional<SvmClassifier> parseModelCache(std::string_view bytes, std::uint64_t size, std::uint64_t fnv1a64);
+// The model in `bytes` when they are a sound cache of `text`, with file_size and file_fnv1a64
+// set; nothing otherwise. The model has no OpenCV `svm`, only its decision.
+std::optional<SvmClassifier> parseModelCache(std::string_view bytes, std::string_view text);
 
 }  // namespace ccvfh::learn

@@ -98,7 +98,7 @@ void saveClassifier(const fs::path& path, const SvmClassifier& m) {
   const std::size_t at = text.rfind(kChecksumPrefix + kChecksumPlaceholder) + kChecksumPrefix.size();
   text.replace(at, kChecksumPlaceholder.size(), io::hex64(io::fnv1a64(text.data(), text.size())));
   // The cache first: if the model's write fails, the cache names another text and is ignored.
-  io::writeFileAtomic(modelCachePath(path), modelCacheBytes(m, text.size(), io::fnv1a64(text.data(), text.size())));
+  io::writeFileAtomic(modelCachePath(path), modelCacheBytes(m, text));
   io::writeFileAtomic(path, text);
 }
 

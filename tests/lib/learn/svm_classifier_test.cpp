@@ -157,6 +157,19 @@ TEST(SvmClassifier, TheCacheGivesTheModelThatTheFileAloneGives) {
     }
     test::writeText(modelCachePath(dir / name), cache.substr(0, cache.size() / 2));
     EXPECT_TRUE(loadClassifier(dir / name).svm) << name << ": a truncated cache was used";
+    // The cache names its text: beside a model.yml edited after training it is not used, and the
+    // edited text is refused by its checksum as it is without a cache.
+    test::writeText(modelCachePath(dir / name), cache);
+    std::string text = test::readText(dir / name);
+    const std::size_t digit = text.find_first_of("123456789", text.size() / 2);
+    text[digit] = text[digit] == '9' ? '8' : '9';
+    test::writeText(dir / name, text);
+    try {
+      loadClassifier(dir / name);
+      ADD_FAILURE() << name << ": an edited model loaded through its cache";
+    } catch (const io::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
+    }
   }
 }
 
