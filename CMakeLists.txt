@@ -155,13 +155,21 @@ if(CCVFH_SANITIZE)
 else()
   set(CCVFH_TOOL_OPTIMISATION $<$<NOT:$<CONFIG:Debug>>:-O1>)
 endif()
+# libstdc++ is linked into each tool (-static-libstdc++): loading and relocating libstdc++.so was
+# about a fifth of a tool's start (bench/startup.sh; docs/conventions.md, "Building"). Not into a tool that links a C++ library at link time (SHARED_LIBSTDCXX: ccvfh-train
+# links OpenCV), where two copies would serve one process's symbols; the optional modules load
+# libstdc++.so beside a tool's own copy, and the tool exports no symbol for them to bind to. Not
+# under the sanitizers, whose runtime must see every operator new.
 function(ccvfh_tool name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "SHARED_LIBSTDCXX" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   ccvfh_sanitizer_options(${name})
   ccvfh_needs_modules(${name})
   target_compile_options(${name} PRIVATE ${CCVFH_WARNINGS} ${CCVFH_TOOL_OPTIMISATION})
   target_link_libraries(${name} PRIVATE ccvfh_tool_support ${ARG_DEPENDS})
+  if(NOT ARG_SHARED_LIBSTDCXX AND NOT CCVFH_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_link_options(${name} PRIVATE -static-libstdc++)
+  endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endfunction()
 

@@ -61,6 +61,13 @@ TEST_P(LinkedLibraries, NoGdalAndNoMoreLibrariesThanTheBound) {
   if (b.tool == std::string("ccvfh-eval")) {
     EXPECT_EQ(ldd.find("libopencv_"), std::string::npos) << b.tool << " links OpenCV\n" << ldd;
   }
+  // libstdc++ is linked into every tool but ccvfh-train, which links OpenCV (CMakeLists.txt,
+  // ccvfh_tool): loading libstdc++.so had been a fifth of a tool's start.
+#if defined(__GNUC__) && !defined(__clang__)
+  if (b.tool != std::string("ccvfh-train")) {
+    EXPECT_EQ(ldd.find("libstdc++"), std::string::npos) << b.tool << " loads libstdc++.so\n" << ldd;
+  }
+#endif
   EXPECT_LE(lines(ldd), b.max_libraries) << b.tool << "\n" << ldd;
 }
 
