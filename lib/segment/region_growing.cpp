@@ -38,10 +38,16 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
   const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
   const float kFacesUpCos = std::cos(15.0f * static_cast<float>(M_PI) / 180.0f);
   UnionFind uf(cloud.size());
-  // Why the link whose normals are compared at (ua, va) and (ub, vb) is cut, if it is.
-  enum Cut { kNone, kUpCrease, kMaterialCrease };
-  auto crease = [&](int ua, int va, int ub, int vb) {
-    if (!ni.valid(ua, va) || !ni.valid(ub, vb)) return kNone;
+  // Why a link is cut, if it is: a crease with a side facing up, or two objects' colours.
+  enum Cut { kNone, kUpCrease, kColourCut };
+  // A link the normals cannot judge (across a hole, or with no normal on a side: beside a hole, at
+  // a depth edge) is cut between two objects' colours, as an upright crease is: objects heaped
+  // against each other meet across a few pixels without depth as often as in a crease, and such
+  // links joined most of the heaps' objects that step 4 joined (docs/results/segmentation.md).
+  auto unjudged = [&](int i, int j) { return pixelsOfTwoObjects(cloud[i], cloud[j]) ? kColourCut : kNone; };
+  // The link from i to j, its normals compared at (ua, va) and (ub, vb).
+  auto crease = [&](int i, int j, int ua, int va, int ub, int vb) {
+    if (!ni.valid(ua, va) || !ni.valid(ub, vb)) return unjudged(i, j);
     const Eigen::Vector3f& na = ni.at(ua, va);
     const Eigen::Vector3f& nb = ni.at(ub, vb);
     const int a = va * w + ua, b = vb * w + ub;
@@ -54,12 +60,12 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     // Convexity test of Stein et al., "Object Partitioning using Local Convexity" (CVPR 2014):
     // with normals towards the viewer, (n_a - n_b) . (x_a - x_b) > 0 for a convex edge.
     if ((na - nb).dot(d) >= 0 || d.norm() >= 0.15f) return kNone;
-    return up ? kUpCrease : kMaterialCrease;
+    return up ? kUpCrease : kColourCut;
   };
-  std::vector<std::pair<int, int>> material_cuts;
+  std::vector<std::pair<int, int>> colour_cuts;
   auto link = [&](int i, int j, Cut cut) {
     if (cut == kNone) uf.unite(i, j);
-    else if (cut == kMaterialCrease) material_cuts.emplace_back(i, j);
+    else if (cut == kColourCut) colour_cuts.emplace_back(i, j);
     else if (creases) creases->emplace_back(i, j);
   };
   constexpr int kBand = 32;
@@ -74,13 +80,14 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
       const Eigen::Vector3f p = cloud[i].getVector3fMap();
       const float tol = linkTolerance(opt, p.z());
       if (u + 1 < w && keep[i + 1] && (cloud[i + 1].getVector3fMap() - p).norm() < tol) {
-        link(i, i + 1, crease(std::max(0, u - opt.offset), v, std::min(w - 1, u + 1 + opt.offset), v));
+        link(i, i + 1, crease(i, i + 1, std::max(0, u - opt.offset), v, std::min(w - 1, u + 1 + opt.offset), v));
       }
       if (v + 1 < h && keep[i + w] && (cloud[i + w].getVector3fMap() - p).norm() < tol) {
-        link(i, i + w, crease(u, std::max(0, v - opt.offset), u, std::min(h - 1, v + 1 + opt.offset)));
+        link(i, i + w, crease(i, i + w, u, std::max(0, v - opt.offset), u, std::min(h - 1, v + 1 + opt.offset)));
       }
       // Across a run of pixels without depth to the next point of the row (column), when that
-      // point is near enough in 3D; no crease test, the normals beside a hole are not reliable.
+      // point is near enough in 3D; no crease test, the normals beside a hole are not reliable,
+      // but the colour test of a link the normals cannot judge.
       // `room`: pixels left in the row (column) after i; k: how far j lies from i.
       auto bridge = [&](int step, int room) {
         if (room < 1 || io::finitePoint(cloud[i + step])) return;
@@ -90,7 +97,7 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
           j += step;
           ++k;
         }
-        if (keep[j] && (cloud[j].getVector3fMap() - p).norm() < tol) uf.unite(i, j);
+        if (keep[j] && (cloud[j].getVector3fMap() - p).norm() < tol) link(i, j, unjudged(i, j));
       };
       if (opt.max_hole > 0) {
         bridge(1, w - 1 - u);
@@ -109,7 +116,7 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     }
     parts[slot[root]].push_back(i);
   }
-  if (material_cuts.empty()) return parts;
+  if (colour_cuts.empty()) return parts;
   // A cut between two colours that leaves a piece too small to be an object is not made: the
   // piece goes back across the cut to the part nearest its colour (nearest pairs first, judged on
   // the parts as cut, so the order of the cuts does not matter). Such pieces are the one-pixel
@@ -123,7 +130,7 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     size[k] = parts[k].size();
   }
   std::vector<std::tuple<float, int, int>> pairs;  // (colour distance, part, part)
-  for (const auto& [a, b] : material_cuts) {
+  for (const auto& [a, b] : colour_cuts) {
     const int pa = slot[uf.find(a)], pb = slot[uf.find(b)];
     if (pa != pb) pairs.emplace_back((chroma[pa] - chroma[pb]).norm(), std::min(pa, pb), std::max(pa, pb));
   }
@@ -139,7 +146,7 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     joined = true;
   }
   if (creases)
-    for (const auto& [a, b] : material_cuts)
+    for (const auto& [a, b] : colour_cuts)
       if (back.find(slot[uf.find(a)]) != back.find(slot[uf.find(b)])) creases->emplace_back(a, b);
   return joined ? joinParts(parts, back) : parts;
 }

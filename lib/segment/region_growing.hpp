@@ -1,6 +1,7 @@
 #pragma once
 // Region growing on the pixel grid: the parts that neighbouring pixels link into, a link being cut
-// at a depth jump or at a concave crease with an up-facing side or between two objects' colours.
+// at a depth jump, at a concave crease with an up-facing side, or between two objects' colours at
+// an upright crease or where the normals cannot judge the link.
 #include <utility>
 #include <vector>
 
@@ -18,7 +19,9 @@ struct LinkOptions {
   // A link also crosses up to this many pixels without depth when the points either side are
   // within the link tolerance: shiny and dark surfaces (a soda can, a black stripe) return no
   // depth in places, and 4-neighbour links alone then cut one object in two along the hole.
-  // Washington Scenes frames 1-62: 3 more soda cans found; mOSD learn: one more object.
+  // Washington Scenes frames 1-62: 3 more soda cans found; mOSD learn: one more object. Such a
+  // link, and one with no normal on a side, has no crease test: it is not made between two
+  // objects' colours (pixelsOfTwoObjects), the two ends of one surface across its hole being of one.
   int max_hole = 10;
   // Creases where one side faces up (within 15 degrees of the support normal) are cut: an object
   // rests on another's upward face. A crease between side faces is cut only where the pixels
@@ -40,10 +43,11 @@ bool pixelsOfTwoObjects(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b);
 float linkTolerance(const LinkOptions& opt, float z);
 
 // Connected components of the `keep` pixels over 4-neighbour links that are neither a depth jump
-// nor a concave crease (and over holes, see LinkOptions::max_hole). Components in first-pixel order;
+// nor a concave crease (and over holes, see LinkOptions::max_hole), nor, where no normal judges
+// them, between two objects' colours. Components in first-pixel order;
 // indices ascending within each. A piece smaller than LinkOptions::min_part that only a cut between
 // two colours set apart goes back across it, to the part nearest its mean chromaticity.
-// `creases` (optional) receives the pixel pairs whose link was cut only because of a crease.
+// `creases` (optional) receives the pixel pairs whose link was cut at a crease or between two colours.
 // `rows` (optional): `normals` is still being computed on another thread; each row's links wait
 // for the normals they compare.
 std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::vector<char>& keep,

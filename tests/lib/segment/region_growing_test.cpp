@@ -1,11 +1,13 @@
 // The links of step 4 (region_growing.hpp) at a concave crease between two side faces: cut between
 // two objects' colours, kept within one object's, kept where the pixels are too dark to tell or
-// where the cut would leave a piece smaller than an object. A hand-made inside corner (two upright faces of 20 x 10
-// pixels meeting at 90 degrees, the corner farthest from the camera), its normals given, so the
-// answer is known.
+// where the cut would leave a piece smaller than an object. A hand-made inside corner (two upright
+// faces of 20 x 10 pixels meeting at 90 degrees, the corner farthest from the camera), its normals
+// given, so the answer is known. The links no crease test can judge (across a hole, or without
+// normals) ask the same about colour, on a hand-made flat face.
 #include <cmath>
 #include <cstdint>
 #include <future>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -45,18 +47,24 @@ std::vector<std::vector<int>> cornerParts(Colour left, Colour right, std::size_t
   return connectedParts(s.cloud, keep, s.normals, lo);
 }
 
-// Whether the two faces, away from the corner, are one part.
-bool cornerJoined(Colour left, Colour right, std::size_t min_part = 50) {
+// Whether the pixels `margin` columns in from the left and right edges, on the middle row, are in
+// one part.
+bool sidesJoined(const std::vector<std::vector<int>>& parts, int margin) {
   int left_part = -1, right_part = -1, k = 0;
-  for (const auto& part : cornerParts(left, right, min_part)) {
+  for (const auto& part : parts) {
     for (int i : part) {
-      if (i == 5 * kCols + 5) left_part = k;
-      if (i == 5 * kCols + kCols - 6) right_part = k;
+      if (i == 5 * kCols + margin) left_part = k;
+      if (i == 5 * kCols + kCols - 1 - margin) right_part = k;
     }
     ++k;
   }
   EXPECT_GE(left_part, 0);
   return left_part == right_part;
+}
+
+// Whether the two faces, away from the corner, are one part.
+bool cornerJoined(Colour left, Colour right, std::size_t min_part = 50) {
+  return sidesJoined(cornerParts(left, right, min_part), 5);
 }
 
 TEST(RegionGrowing, AnUprightCreaseIsCutBetweenTwoObjectsColours) {
@@ -89,6 +97,47 @@ TEST(RegionGrowing, AnUprightCreaseWithinOneObjectsColoursIsNotCut) {
 
 TEST(RegionGrowing, PixelsTooDarkToTellDoNotCut) {
   EXPECT_TRUE(cornerJoined({40, 8, 8}, {8, 12, 40}));  // r + g + b 56 and 60
+}
+
+// A flat face towards the camera, left and right halves in two colours, with either a hole of two
+// columns between them (`hole`) or normals unknown in the middle 12 columns: links no crease test
+// can judge. Whether the two halves, away from the middle, are one part.
+bool flatJoined(Colour left, Colour right, bool hole, std::size_t min_part = 50) {
+  auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 0);
+  std::vector<char> keep(static_cast<std::size_t>(kCols) * kRows, 1);
+  for (int v = 0; v < kRows; ++v)
+    for (int u = 0; u < kCols; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * kCols + u;
+      auto& p = s.cloud[i];
+      p.x = 0.002f * static_cast<float>(u - kCols / 2);
+      p.y = 0.002f * static_cast<float>(v - kRows / 2);
+      p.z = 1.0f;
+      const Colour c = u < kCols / 2 ? left : right;
+      p.r = c.r, p.g = c.g, p.b = c.b;
+      const bool in_hole = hole && (u == kCols / 2 - 1 || u == kCols / 2);
+      if (in_hole) p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
+      keep[i] = !in_hole;
+      s.normals.normal.emplace_back(0.0f, 0.0f, -1.0f);
+      s.normals.valid_.push_back(!in_hole && (hole || std::abs(u - kCols / 2) > 6));
+    }
+  LinkOptions lo;
+  lo.support_normal = Eigen::Vector3f(0, -1, 0);
+  lo.min_part = min_part;
+  return sidesJoined(connectedParts(s.cloud, keep, s.normals, lo), 2);
+}
+
+TEST(RegionGrowing, AHoleIsBridgedWithinOneObjectsColoursOnly) {
+  EXPECT_TRUE(flatJoined({200, 40, 40}, {200, 40, 40}, true));
+  EXPECT_TRUE(flatJoined({200, 40, 40}, {200, 65, 45}, true));  // 0.10 apart: one object's print
+  EXPECT_FALSE(flatJoined({200, 40, 40}, {40, 60, 200}, true));
+  EXPECT_TRUE(flatJoined({40, 8, 8}, {8, 12, 40}, true));  // too dark to tell
+  EXPECT_TRUE(flatJoined({200, 40, 40}, {40, 60, 200}, true, 300));  // a piece smaller than an object
+}
+
+TEST(RegionGrowing, ALinkWithoutNormalsIsCutBetweenTwoObjectsColours) {
+  EXPECT_TRUE(flatJoined({200, 40, 40}, {200, 40, 40}, false));
+  EXPECT_FALSE(flatJoined({200, 40, 40}, {40, 60, 200}, false));
+  EXPECT_TRUE(flatJoined({200, 40, 40}, {40, 60, 200}, false, 300));
 }
 
 TEST(RegionGrowing, TwoObjectsByChromaticity) {
