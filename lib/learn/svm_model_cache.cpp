@@ -190,8 +190,8 @@ std::optional<SvmClassifier> parseModelCache(std::string_view bytes, std::string
       return std::nullopt;
     const std::string fnv = record.at("fnv1a64").get<std::string>();
     std::uint64_t file_fnv = 0;
-    if (std::from_chars(fnv.data(), fnv.data() + fnv.size(), file_fnv, 16).ptr != fnv.data() + fnv.size())
-      return std::nullopt;
+    const auto [end, error] = std::from_chars(fnv.data(), fnv.data() + fnv.size(), file_fnv, 16);
+    if (fnv.size() != 16 || error != std::errc{} || end != fnv.data() + fnv.size()) return std::nullopt;
     SvmClassifier m = modelOf(doc, body.substr(head + length));
     if (!sound(m)) return std::nullopt;
     m.file_size = text.size();
