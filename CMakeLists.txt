@@ -156,10 +156,10 @@ else()
   set(CCVFH_TOOL_OPTIMISATION $<$<NOT:$<CONFIG:Debug>>:-O1>)
 endif()
 # libstdc++ is linked into each tool (-static-libstdc++): loading and relocating libstdc++.so was
-# about a fifth of a tool's start (bench/startup.sh; docs/conventions.md, "Start-up"). Not into a
-# tool that links a C++ library at link time (SHARED_LIBSTDCXX: ccvfh-train links OpenCV), where
-# two copies would serve one process's symbols; the optional modules load libstdc++.so beside a
-# tool's own copy, and the tool exports no symbol for them to bind to. Not under the sanitizers,
+# 1.0-1.8 ms of a tool's 10-11 ms start (bench/startup.sh; docs/conventions.md, "Start-up"). Not
+# into a tool that links a C++ library at link time (SHARED_LIBSTDCXX: ccvfh-train links OpenCV),
+# where two copies would serve one process's symbols; the optional modules load libstdc++.so beside
+# a tool's own copy, and the tool exports no symbol for them to bind to. Not under the sanitizers,
 # whose runtime must see every operator new.
 function(ccvfh_tool name)
   cmake_parse_arguments(ARG "SHARED_LIBSTDCXX" "" "SOURCES;DEPENDS" ${ARGN})

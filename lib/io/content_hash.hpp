@@ -14,8 +14,9 @@ inline constexpr std::uint64_t kFnv1a64Prime = 1099511628211ull;
 std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t h = kFnv1a64Basis);
 
 // XXH3-64 (xxHash 0.8, seed 0): for checks of megabytes on every run, where FNV-1a's byte-serial
-// multiply (some 4 cycles a byte) had been a fifth of ccvfh-eval classify's CPU; XXH3 reads
-// gigabytes a second. The files whose format names FNV-1a keep it.
+// multiply (some 4 cycles a byte) had been a third of ccvfh-eval classify's CPU on a frame (13.9 ->
+// 9.4 ms, docs/results/reproduction.md); XXH3 reads gigabytes a second. The files whose format
+// names FNV-1a keep it.
 std::uint64_t xxh3_64(const void* data, std::size_t size);
 
 // Sixteen lower-case hex digits, zero-padded.

@@ -62,7 +62,7 @@ TEST_P(LinkedLibraries, NoGdalAndNoMoreLibrariesThanTheBound) {
     EXPECT_EQ(ldd.find("libopencv_"), std::string::npos) << b.tool << " links OpenCV\n" << ldd;
   }
   // libstdc++ is linked into every tool but ccvfh-train, which links OpenCV (CMakeLists.txt,
-  // ccvfh_tool): loading libstdc++.so had been a fifth of a tool's start.
+  // ccvfh_tool): loading libstdc++.so had been 1.0-1.8 ms of a tool's start (docs/conventions.md).
 #if defined(__GNUC__) && !defined(__clang__)
   if (b.tool != std::string("ccvfh-train")) {
     EXPECT_EQ(ldd.find("libstdc++"), std::string::npos) << b.tool << " loads libstdc++.so\n" << ldd;
