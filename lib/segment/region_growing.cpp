@@ -87,9 +87,13 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
       }
       // Across a run of pixels without depth to the next point of the row (column), when that
       // point is near enough in 3D; no crease test, the normals beside a hole are not reliable,
-      // but the colour test of a link the normals cannot judge.
-      // `room`: pixels left in the row (column) after i; k: how far j lies from i.
-      auto bridge = [&](int step, int room) {
+      // but the colour test of a link the normals cannot judge. The colours are read where the
+      // crease test reads the normals, `offset` pixels beyond either end (when that pixel is above
+      // the support too): the ends of a hole between two objects are where they meet, and the
+      // colour image, a pixel or two off the depth image, and the shade of a silhouette blend
+      // the ends' colours there.
+      // `before`, `room`: pixels of the row (column) before and after i; k: how far j lies from i.
+      auto bridge = [&](int step, int before, int room) {
         if (room < 1 || io::finitePoint(cloud[i + step])) return;
         int j = i + step, k = 1;
         while (!io::finitePoint(cloud[j])) {
@@ -97,11 +101,13 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
           j += step;
           ++k;
         }
-        if (keep[j] && (cloud[j].getVector3fMap() - p).norm() < tol) link(i, j, unjudged(i, j));
+        if (!keep[j] || (cloud[j].getVector3fMap() - p).norm() >= tol) return;
+        const int a = i - step * std::min(opt.offset, before), b = j + step * std::min(opt.offset, room - k);
+        link(i, j, unjudged(keep[a] ? a : i, keep[b] ? b : j));
       };
       if (opt.max_hole > 0) {
-        bridge(1, w - 1 - u);
-        bridge(w, h - 1 - v);
+        bridge(1, u, w - 1 - u);
+        bridge(w, v, h - 1 - v);
       }
     }
   }

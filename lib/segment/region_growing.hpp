@@ -21,7 +21,8 @@ struct LinkOptions {
   // depth in places, and 4-neighbour links alone then cut one object in two along the hole.
   // Washington Scenes frames 1-62: 3 more soda cans found; mOSD learn: one more object. Such a
   // link, and one with no normal on a side, has no crease test: it is not made between two
-  // objects' colours (pixelsOfTwoObjects), the two ends of one surface across its hole being of one.
+  // objects' colours (pixelsOfTwoObjects, across a hole read `offset` pixels beyond its ends), the
+  // two ends of one surface across its hole being of one.
   int max_hole = 10;
   // Creases where one side faces up (within 15 degrees of the support normal) are cut: an object
   // rests on another's upward face. A crease between side faces is cut only where the pixels

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <future>
 #include <limits>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -101,8 +102,11 @@ TEST(RegionGrowing, PixelsTooDarkToTellDoNotCut) {
 
 // A flat face towards the camera, left and right halves in two colours, with either a hole of two
 // columns between them (`hole`) or normals unknown in the middle 12 columns: links no crease test
-// can judge. Whether the two halves, away from the middle, are one part.
-bool flatJoined(Colour left, Colour right, bool hole, std::size_t min_part = 50) {
+// can judge. `ends`, when given, is the colour of the columns either side of the hole, as the
+// blend a Kinect's colour image shows where two objects meet. Whether the two halves, away from the
+// middle, are one part.
+bool flatJoined(Colour left, Colour right, bool hole, std::size_t min_part = 50,
+                std::optional<Colour> ends = std::nullopt) {
   auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 0);
   std::vector<char> keep(static_cast<std::size_t>(kCols) * kRows, 1);
   for (int v = 0; v < kRows; ++v)
@@ -112,7 +116,8 @@ bool flatJoined(Colour left, Colour right, bool hole, std::size_t min_part = 50)
       p.x = 0.002f * static_cast<float>(u - kCols / 2);
       p.y = 0.002f * static_cast<float>(v - kRows / 2);
       p.z = 1.0f;
-      const Colour c = u < kCols / 2 ? left : right;
+      const bool at_end = u == kCols / 2 - 2 || u == kCols / 2 + 1;
+      const Colour c = ends && at_end ? *ends : u < kCols / 2 ? left : right;
       p.r = c.r, p.g = c.g, p.b = c.b;
       const bool in_hole = hole && (u == kCols / 2 - 1 || u == kCols / 2);
       if (in_hole) p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
@@ -132,6 +137,13 @@ TEST(RegionGrowing, AHoleIsBridgedWithinOneObjectsColoursOnly) {
   EXPECT_FALSE(flatJoined({200, 40, 40}, {40, 60, 200}, true));
   EXPECT_TRUE(flatJoined({40, 8, 8}, {8, 12, 40}, true));  // too dark to tell
   EXPECT_TRUE(flatJoined({200, 40, 40}, {40, 60, 200}, true, 300));  // a piece smaller than an object
+}
+
+// The colours are read where the crease test reads the normals, beyond the hole's ends: ends of one
+// blended colour between a red and a blue object do not join them.
+TEST(RegionGrowing, AHoleIsJudgedByTheColoursBeyondItsEnds) {
+  EXPECT_FALSE(flatJoined({200, 40, 40}, {40, 60, 200}, true, 50, Colour{120, 50, 120}));
+  EXPECT_TRUE(flatJoined({200, 40, 40}, {200, 40, 40}, true, 50, Colour{120, 50, 120}));
 }
 
 TEST(RegionGrowing, ALinkWithoutNormalsIsCutBetweenTwoObjectsColours) {
