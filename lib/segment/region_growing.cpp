@@ -12,6 +12,110 @@
 
 namespace ccvfh::segment {
 
+namespace {
+
+// The pixels `uf` joined, as parts in first-pixel order, and each root pixel's part.
+struct Pieces {
+  std::vector<int> slot;  // by root pixel
+  std::vector<std::vector<int>> parts;
+};
+
+Pieces piecesOf(const io::Cloud& cloud, const std::vector<char>& keep, UnionFind& uf) {
+  Pieces p;
+  p.slot.assign(cloud.size(), -1);
+  const int n = static_cast<int>(cloud.size());
+  for (int i = nextSet(keep.data(), 0, n); i < n; i = nextSet(keep.data(), i + 1, n)) {
+    const int root = uf.find(i);
+    if (p.slot[root] < 0) {
+      p.slot[root] = static_cast<int>(p.parts.size());
+      p.parts.emplace_back();
+    }
+    p.parts[p.slot[root]].push_back(i);
+  }
+  return p;
+}
+
+// Joins, in `back` (over p.parts), each piece smaller than `min_part` to the piece nearest its
+// mean chromaticity across `links` (nearest pairs first, judged on the pieces as they are, so the
+// order of the links does not matter). Whether any was joined.
+bool joinSmallPieces(const io::Cloud& cloud, const Pieces& p, UnionFind& uf,
+                     const std::vector<std::pair<int, int>>& links, std::size_t min_part, UnionFind& back) {
+  std::vector<Eigen::Vector2f> chroma(p.parts.size());
+  std::vector<std::size_t> size(p.parts.size());
+  for (std::size_t k = 0; k < p.parts.size(); ++k) {
+    chroma[k] = meanChromaticity(cloud, p.parts[k]);
+    size[k] = p.parts[k].size();
+  }
+  std::vector<std::tuple<float, int, int>> pairs;  // (colour distance, part, part)
+  for (const auto& [a, b] : links) {
+    const int pa = p.slot[uf.find(a)], pb = p.slot[uf.find(b)];
+    if (pa != pb) pairs.emplace_back((chroma[pa] - chroma[pb]).norm(), std::min(pa, pb), std::max(pa, pb));
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  bool joined = false;
+  for (const auto& [d, pa, pb] : pairs) {
+    const int ra = back.find(pa), rb = back.find(pb);
+    if (ra == rb || std::min(size[ra], size[rb]) >= min_part) continue;
+    back.unite(ra, rb);
+    size[back.find(ra)] = size[ra] + size[rb];
+    joined = true;
+  }
+  return joined;
+}
+
+// Where two objects of two colours touch, the geometry marks part of the colour edge between them
+// (a hole, no normal, an upright crease: links cut between two colours) and leaves the rest smooth
+// (flush or convex contact); where a print changes colour on one surface, the whole edge is smooth.
+// So a colour edge within a part is judged as a whole: the part's pixels of one colour are pieces
+// (the smooth links between two colours, `smooth`, set apart), pieces smaller than `min_part`
+// joined to the neighbour nearest their colour across them (print, noise); two pieces stay apart
+// when at least half of the links between them were cut (`cuts`), and are one otherwise. Unites the
+// smooth links of the edges judged one object's in `uf`; appends the others to `cuts` and to
+// `edges` (when given).
+void colourEdgesOfObjects(const io::Cloud& cloud, const std::vector<char>& keep,
+                          const std::vector<std::pair<int, int>>& smooth, std::size_t min_part, UnionFind& uf,
+                          std::vector<std::pair<int, int>>& cuts, std::vector<std::pair<int, int>>* edges) {
+  const Pieces p = piecesOf(cloud, keep, uf);
+  UnionFind pieces(p.parts.size());
+  joinSmallPieces(cloud, p, uf, smooth, min_part, pieces);
+  auto piece = [&](int pixel) { return pieces.find(p.slot[uf.find(pixel)]); };
+  // Each link between two pieces as (piece, piece, smooth or not); a run of one pair is its edge.
+  std::vector<std::tuple<int, int, bool>> edge_links;
+  auto add = [&](const std::vector<std::pair<int, int>>& links, bool is_smooth) {
+    for (const auto& [a, b] : links) {
+      const int pa = piece(a), pb = piece(b);
+      if (pa != pb) edge_links.emplace_back(std::min(pa, pb), std::max(pa, pb), is_smooth);
+    }
+  };
+  add(smooth, true);
+  add(cuts, false);
+  std::sort(edge_links.begin(), edge_links.end());
+  std::vector<std::pair<int, int>> one_object;
+  for (std::size_t k = 0, e = 0; k < edge_links.size(); k = e) {
+    const int pa = std::get<0>(edge_links[k]), pb = std::get<1>(edge_links[k]);
+    std::size_t n_smooth = 0;
+    for (e = k; e < edge_links.size() && std::get<0>(edge_links[e]) == pa && std::get<1>(edge_links[e]) == pb; ++e)
+      n_smooth += std::get<2>(edge_links[e]) ? 1 : 0;
+    const std::size_t n_cut = (e - k) - n_smooth;
+    if (n_smooth > n_cut) one_object.emplace_back(pa, pb);
+  }
+  for (const auto& [pa, pb] : one_object) pieces.unite(pa, pb);
+  // Judged before any is united: `piece` reads the pixels' roots as `p` found them.
+  std::vector<char> within(smooth.size());
+  for (std::size_t k = 0; k < smooth.size(); ++k) within[k] = piece(smooth[k].first) == piece(smooth[k].second);
+  for (std::size_t k = 0; k < smooth.size(); ++k) {
+    if (within[k]) {
+      uf.unite(smooth[k].first, smooth[k].second);
+      continue;
+    }
+    cuts.push_back(smooth[k]);
+    if (edges) edges->push_back(smooth[k]);
+  }
+}
+
+}  // namespace
+
 bool pixelsOfTwoObjects(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b) {
   // Step 7's bound on one object's colours (part_colour.hpp), here pixel to pixel: pixels either
   // side of a crease in one object differ as its faces and its print do, not only as one material
@@ -33,13 +137,16 @@ float linkTolerance(const LinkOptions& opt, float z) {
 std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::vector<char>& keep,
                                              const NormalImage& ni, const LinkOptions& opt,
                                              std::vector<std::pair<int, int>>* creases,
-                                             const NormalRows* rows) {
+                                             const NormalRows* rows,
+                                             std::vector<std::pair<int, int>>* colour_edges) {
   // The frame's size from the cloud: `ni` may still be filled in (see `rows`).
   const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
   const float kFacesUpCos = std::cos(15.0f * static_cast<float>(M_PI) / 180.0f);
   UnionFind uf(cloud.size());
-  // Why a link is cut, if it is: a crease with a side facing up, or two objects' colours.
-  enum Cut { kNone, kUpCrease, kColourCut };
+  // Why a link is cut, if it is: a crease with a side facing up, or two objects' colours; or, kept
+  // for now, a link the normals find smooth (or convex) between two objects' colours, which the
+  // boundary it lies on decides (colourEdgesOfObjects).
+  enum Cut { kNone, kUpCrease, kColourCut, kSmoothColour };
   // A link the normals cannot judge (across a hole, or with no normal on a side: beside a hole, at
   // a depth edge) is cut between two objects' colours, as an upright crease is: objects heaped
   // against each other meet across a few pixels without depth as often as in a crease, and such
@@ -51,7 +158,12 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     const Eigen::Vector3f& na = ni.at(ua, va);
     const Eigen::Vector3f& nb = ni.at(ub, vb);
     const int a = va * w + ua, b = vb * w + ub;
-    if (na.dot(nb) >= opt.concave_cos) return kNone;
+    // The colours either side where the normals are read, when those pixels are above the support
+    // too (beyond an object's edge lies the table's colour).
+    auto smooth = [&] {
+      return pixelsOfTwoObjects(cloud[keep[a] ? a : i], cloud[keep[b] ? b : j]) ? kSmoothColour : kNone;
+    };
+    if (na.dot(nb) >= opt.concave_cos) return smooth();
     const bool up = std::max(na.dot(opt.support_normal), nb.dot(opt.support_normal)) >= kFacesUpCos;
     // Where neither side faces up (two objects side by side in contact, or the faces of one object),
     // the crease is cut only between two objects' colours (LinkOptions::support_normal).
@@ -59,12 +171,13 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     const Eigen::Vector3f d = cloud[a].getVector3fMap() - cloud[b].getVector3fMap();
     // Convexity test of Stein et al., "Object Partitioning using Local Convexity" (CVPR 2014):
     // with normals towards the viewer, (n_a - n_b) . (x_a - x_b) > 0 for a convex edge.
-    if ((na - nb).dot(d) >= 0 || d.norm() >= 0.15f) return kNone;
+    if ((na - nb).dot(d) >= 0 || d.norm() >= 0.15f) return up ? kNone : smooth();
     return up ? kUpCrease : kColourCut;
   };
-  std::vector<std::pair<int, int>> colour_cuts;
+  std::vector<std::pair<int, int>> colour_cuts, smooth_colour;
   auto link = [&](int i, int j, Cut cut) {
     if (cut == kNone) uf.unite(i, j);
+    else if (cut == kSmoothColour) smooth_colour.emplace_back(i, j);
     else if (cut == kColourCut) colour_cuts.emplace_back(i, j);
     else if (creases) creases->emplace_back(i, j);
   };
@@ -111,50 +224,20 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
       }
     }
   }
-  std::vector<int> slot(cloud.size(), -1);
-  std::vector<std::vector<int>> parts;
-  const int n = static_cast<int>(cloud.size());
-  for (int i = nextSet(keep.data(), 0, n); i < n; i = nextSet(keep.data(), i + 1, n)) {
-    const int root = uf.find(i);
-    if (slot[root] < 0) {
-      slot[root] = static_cast<int>(parts.size());
-      parts.emplace_back();
-    }
-    parts[slot[root]].push_back(i);
-  }
-  if (colour_cuts.empty()) return parts;
+  if (!smooth_colour.empty()) colourEdgesOfObjects(cloud, keep, smooth_colour, opt.min_part, uf, colour_cuts, colour_edges);
+  Pieces p = piecesOf(cloud, keep, uf);
+  if (colour_cuts.empty()) return std::move(p.parts);
   // A cut between two colours that leaves a piece too small to be an object is not made: the
-  // piece goes back across the cut to the part nearest its colour (nearest pairs first, judged on
-  // the parts as cut, so the order of the cuts does not matter). Such pieces are the one-pixel
+  // piece goes back across the cut to the part nearest its colour. Such pieces are the one-pixel
   // strips the cut leaves along a crease (the links within the normals' offset of it are cut too)
   // and pixels of one object that take its neighbour's colour where the colour image is a pixel or
   // two off the depth image; dropped, they would leave gaps in the objects beside the crease.
-  std::vector<Eigen::Vector2f> chroma(parts.size());
-  std::vector<std::size_t> size(parts.size());
-  for (std::size_t k = 0; k < parts.size(); ++k) {
-    chroma[k] = meanChromaticity(cloud, parts[k]);
-    size[k] = parts[k].size();
-  }
-  std::vector<std::tuple<float, int, int>> pairs;  // (colour distance, part, part)
-  for (const auto& [a, b] : colour_cuts) {
-    const int pa = slot[uf.find(a)], pb = slot[uf.find(b)];
-    if (pa != pb) pairs.emplace_back((chroma[pa] - chroma[pb]).norm(), std::min(pa, pb), std::max(pa, pb));
-  }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  UnionFind back(parts.size());
-  bool joined = false;
-  for (const auto& [d, pa, pb] : pairs) {
-    const int ra = back.find(pa), rb = back.find(pb);
-    if (ra == rb || std::min(size[ra], size[rb]) >= opt.min_part) continue;
-    back.unite(ra, rb);
-    size[back.find(ra)] = size[ra] + size[rb];
-    joined = true;
-  }
+  UnionFind back(p.parts.size());
+  const bool joined = joinSmallPieces(cloud, p, uf, colour_cuts, opt.min_part, back);
   if (creases)
     for (const auto& [a, b] : colour_cuts)
-      if (back.find(slot[uf.find(a)]) != back.find(slot[uf.find(b)])) creases->emplace_back(a, b);
-  return joined ? joinParts(parts, back) : parts;
+      if (back.find(p.slot[uf.find(a)]) != back.find(p.slot[uf.find(b)])) creases->emplace_back(a, b);
+  return joined ? joinParts(p.parts, back) : std::move(p.parts);
 }
 
 }  // namespace ccvfh::segment

@@ -45,15 +45,20 @@ float linkTolerance(const LinkOptions& opt, float z);
 
 // Connected components of the `keep` pixels over 4-neighbour links that are neither a depth jump
 // nor a concave crease (and over holes, see LinkOptions::max_hole), nor, where no normal judges
-// them, between two objects' colours. Components in first-pixel order;
+// them, between two objects' colours. A colour edge that such cuts mark along half of its links or
+// more is cut along the rest too, where the normals find it smooth (objects in flush contact); one
+// that they mark less is one object's print. Components in first-pixel order;
 // indices ascending within each. A piece smaller than LinkOptions::min_part that only a cut between
 // two colours set apart goes back across it, to the part nearest its mean chromaticity.
 // `creases` (optional) receives the pixel pairs whose link was cut at a crease or between two colours.
 // `rows` (optional): `normals` is still being computed on another thread; each row's links wait
 // for the normals they compare.
+// `colour_edges` (optional) receives the smooth links cut because their colour edge was (step 5
+// asks whether each side could be an object of its own, rejoinStandingParts).
 std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::vector<char>& keep,
                                              const NormalImage& normals, const LinkOptions& opt,
                                              std::vector<std::pair<int, int>>* creases = nullptr,
-                                             const NormalRows* rows = nullptr);
+                                             const NormalRows* rows = nullptr,
+                                             std::vector<std::pair<int, int>>* colour_edges = nullptr);
 
 }  // namespace ccvfh::segment

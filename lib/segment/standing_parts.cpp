@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "segment/footprint_polygon.hpp"
 #include "segment/part_colour.hpp"
@@ -46,10 +47,9 @@ float coveredFromAbove(const io::Cloud& cloud, const Eigen::Vector3f& up, const 
 }  // namespace
 
 std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
-                                                  const std::vector<std::pair<int, int>>& creases,
+                                                  const std::vector<std::pair<int, int>>& colour_edges,
                                                   const Eigen::Vector4f& support, float standing_height,
                                                   const NormalImage* normals) {
-  (void)creases;
   const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
   std::vector<int> owner(cloud.size(), -1);
   std::vector<char> standing(parts.size(), 0);
@@ -71,6 +71,12 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
     bottom[k] = height[q];
     std::nth_element(height.begin(), height.end() - 1 - q, height.end());
     top[k] = height[height.size() - 1 - q];
+  }
+  // The pairs of parts step 4 set apart at a colour edge judged as a whole (region_growing.hpp).
+  std::set<std::pair<int, int>> colour_edge;
+  for (const auto& [a, b] : colour_edges) {
+    const int pa = owner[a], pb = owner[b];
+    if (pa >= 0 && pb >= 0 && pa != pb) colour_edge.emplace(std::min(pa, pb), std::max(pa, pb));
   }
   std::map<std::pair<int, int>, int> touching;
   // Pixel pairs one above the other in the image: (upper part, lower part) when the upper pixel is
@@ -122,9 +128,13 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
   };
   for (const auto& [pair, count] : touching) {
     if (count < 5) continue;
-    // Every rule below joins parts of one object; parts of two materials are two objects.
-    if ((chroma[pair.first] - chroma[pair.second]).norm() >= kOneMaterialChroma) continue;
-    if (normals && standing[pair.first] != standing[pair.second]) {
+    // Every rule below joins parts of one object; parts of two materials are two objects. But
+    // for (b): parts that only the colour edge between them set apart are two objects only if the
+    // one that does not stand is held up by something else (a cap of another colour on a bottle).
+    const bool hangs = normals && standing[pair.first] != standing[pair.second];
+    if ((chroma[pair.first] - chroma[pair.second]).norm() >= kOneMaterialChroma && !(hangs && colour_edge.count(pair)))
+      continue;
+    if (hangs) {
       const int hanging = standing[pair.first] ? pair.second : pair.first;
       const int other = hanging == pair.first ? pair.second : pair.first;
       // A part seen behind the other may just have its bottom hidden by it: only a part level

@@ -105,8 +105,9 @@ TEST(RegionGrowing, PixelsTooDarkToTellDoNotCut) {
 // can judge. `ends`, when given, is the colour of the columns either side of the hole, as the
 // blend a Kinect's colour image shows where two objects meet. Whether the two halves, away from the
 // middle, are one part.
+// `hole_rows`: the hole is in the first this many rows only; the others are whole.
 bool flatJoined(Colour left, Colour right, bool hole, std::size_t min_part = 50,
-                std::optional<Colour> ends = std::nullopt) {
+                std::optional<Colour> ends = std::nullopt, int hole_rows = kRows) {
   auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 0);
   std::vector<char> keep(static_cast<std::size_t>(kCols) * kRows, 1);
   for (int v = 0; v < kRows; ++v)
@@ -119,7 +120,7 @@ bool flatJoined(Colour left, Colour right, bool hole, std::size_t min_part = 50,
       const bool at_end = u == kCols / 2 - 2 || u == kCols / 2 + 1;
       const Colour c = ends && at_end ? *ends : u < kCols / 2 ? left : right;
       p.r = c.r, p.g = c.g, p.b = c.b;
-      const bool in_hole = hole && (u == kCols / 2 - 1 || u == kCols / 2);
+      const bool in_hole = hole && v < hole_rows && (u == kCols / 2 - 1 || u == kCols / 2);
       if (in_hole) p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
       keep[i] = !in_hole;
       s.normals.normal.emplace_back(0.0f, 0.0f, -1.0f);
@@ -137,6 +138,16 @@ TEST(RegionGrowing, AHoleIsBridgedWithinOneObjectsColoursOnly) {
   EXPECT_FALSE(flatJoined({200, 40, 40}, {40, 60, 200}, true));
   EXPECT_TRUE(flatJoined({40, 8, 8}, {8, 12, 40}, true));  // too dark to tell
   EXPECT_TRUE(flatJoined({200, 40, 40}, {40, 60, 200}, true, 300));  // a piece smaller than an object
+}
+
+// A colour edge is judged as a whole: where a hole cuts most of its rows, the two colours are two
+// objects touching, and the rows where they meet flush do not join them; where only a few rows
+// are cut, or none, it is one object's print.
+TEST(RegionGrowing, AColourEdgeMostlyCutIsTwoObjectsWhereTheyMeetFlush) {
+  EXPECT_FALSE(flatJoined({200, 40, 40}, {40, 60, 200}, true, 50, std::nullopt, 6));
+  EXPECT_TRUE(flatJoined({200, 40, 40}, {40, 60, 200}, true, 50, std::nullopt, 4));
+  EXPECT_TRUE(flatJoined({200, 40, 40}, {40, 60, 200}, true, 50, std::nullopt, 0));
+  EXPECT_TRUE(flatJoined({200, 40, 40}, {200, 65, 45}, true, 50, std::nullopt, 6));  // one object's print
 }
 
 // The colours are read where the crease test reads the normals, beyond the hole's ends: ends of one

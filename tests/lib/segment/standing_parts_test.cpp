@@ -93,6 +93,37 @@ TEST(StandingParts, APartSeenUnderAnotherButBeyondItsOutlineStaysApart) {
   EXPECT_EQ(joined.size(), 2u);
 }
 
+// A bottle seen from the front on a 20x30 grid, 1 m away: rows 0-7 its cap, blue (part 0, 20-24
+// cm up: it does not stand), rows 8-29 its body, white (part 1, 0-19 cm up), every normal towards
+// the camera, so nothing of the body faces up under the cap.
+ccvfh::segment::testing::HandMadeFrame cappedBottle() {
+  constexpr int kCols = 20, kRows = 30;
+  auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 2);
+  for (int v = 0; v < kRows; ++v)
+    for (int u = 0; u < kCols; ++u) {
+      auto& p = s.cloud[v * kCols + u];
+      const bool cap = v < 8;
+      const float height = cap ? 0.24f - 0.005f * static_cast<float>(v) : 0.19f * static_cast<float>(kRows - 1 - v) / 21.0f;
+      p.x = 0.005f * static_cast<float>(u);
+      p.y = -height;
+      p.z = 1.0f;
+      p.r = cap ? 40 : 230; p.g = cap ? 60 : 230; p.b = cap ? 200 : 225;
+      s.normals.normal.emplace_back(0.0f, 0.0f, -1.0f);
+      s.normals.valid_.push_back(1);
+      s.parts[cap ? 0 : 1].push_back(v * kCols + u);
+    }
+  return s;
+}
+
+TEST(StandingParts, APartOfAnotherColourHeldUpByNothingElseIsJoinedWhenOnlyItsColourEdgeSetItApart) {
+  const auto s = cappedBottle();
+  // Step 4 set the cap apart at its colour edge (a pixel pair across it, rows 7 and 8).
+  const std::vector<std::pair<int, int>> edge{{7 * 20 + 10, 8 * 20 + 10}};
+  EXPECT_EQ(ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, edge, kSupport, 0.032f, &s.normals).size(), 1u);
+  // Set apart otherwise (a depth jump, a crease): two materials are two objects.
+  EXPECT_EQ(ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, kSupport, 0.032f, &s.normals).size(), 2u);
+}
+
 // One part seen from the front on a 30-column grid, rows from the top: `wall_rows` of a wall facing
 // the camera rising from `wall_base` to `wall_top`, then `patch_rows` of an up-facing surface at
 // `patch_height`, then `front_rows` of the carrier's front face from 8 mm (the removed table band)
