@@ -1,7 +1,8 @@
 #pragma once
 // Region growing on the pixel grid: the parts that neighbouring pixels link into, a link being cut
 // at a depth jump, at a concave crease with an up-facing side, or between two objects' colours at
-// an upright crease or where the normals cannot judge the link.
+// an upright crease or where the normals cannot judge the link, and along the rest of a colour
+// edge that such cuts mark along half of its links or more.
 #include <utility>
 #include <vector>
 
