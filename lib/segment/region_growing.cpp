@@ -152,16 +152,18 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
   // against each other meet across a few pixels without depth as often as in a crease, and such
   // links joined most of the heaps' objects that step 4 joined (docs/results/segmentation.md).
   auto unjudged = [&](int i, int j) { return pixelsOfTwoObjects(cloud[i], cloud[j]) ? kColourCut : kNone; };
+  // The pixel whose colour stands for a side of a link: `at`, where that side's surface is read (the
+  // normals' offset), when it is above the support too (beyond an object's edge lies the table's
+  // colour), else the link's own pixel `end` on that side.
+  auto colourPixel = [&](int at, int end) { return keep[at] ? at : end; };
   // The link from i to j, its normals compared at (ua, va) and (ub, vb).
   auto crease = [&](int i, int j, int ua, int va, int ub, int vb) {
     if (!ni.valid(ua, va) || !ni.valid(ub, vb)) return unjudged(i, j);
     const Eigen::Vector3f& na = ni.at(ua, va);
     const Eigen::Vector3f& nb = ni.at(ub, vb);
     const int a = va * w + ua, b = vb * w + ub;
-    // The colours either side where the normals are read, when those pixels are above the support
-    // too (beyond an object's edge lies the table's colour).
     auto smooth = [&] {
-      return pixelsOfTwoObjects(cloud[keep[a] ? a : i], cloud[keep[b] ? b : j]) ? kSmoothColour : kNone;
+      return pixelsOfTwoObjects(cloud[colourPixel(a, i)], cloud[colourPixel(b, j)]) ? kSmoothColour : kNone;
     };
     if (na.dot(nb) >= opt.concave_cos) return smooth();
     const bool up = std::max(na.dot(opt.support_normal), nb.dot(opt.support_normal)) >= kFacesUpCos;
@@ -200,11 +202,10 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
       }
       // Across a run of pixels without depth to the next point of the row (column), when that
       // point is near enough in 3D; no crease test, the normals beside a hole are not reliable,
-      // but the colour test of a link the normals cannot judge. The colours are read where the
-      // crease test reads the normals, `offset` pixels beyond either end (when that pixel is above
-      // the support too): the ends of a hole between two objects are where they meet, and the
-      // colour image, a pixel or two off the depth image, and the shade of a silhouette blend
-      // the ends' colours there.
+      // but the colour test of a link the normals cannot judge, read `offset` pixels beyond either
+      // end (colourPixel): the ends of a hole between two objects are where they meet, and the
+      // colour image, a pixel or two off the depth image, and the shade of a silhouette blend the
+      // ends' colours there.
       // `before`, `room`: pixels of the row (column) before and after i; k: how far j lies from i.
       auto bridge = [&](int step, int before, int room) {
         if (room < 1 || io::finitePoint(cloud[i + step])) return;
@@ -216,7 +217,7 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
         }
         if (!keep[j] || (cloud[j].getVector3fMap() - p).norm() >= tol) return;
         const int a = i - step * std::min(opt.offset, before), b = j + step * std::min(opt.offset, room - k);
-        link(i, j, unjudged(keep[a] ? a : i, keep[b] ? b : j));
+        link(i, j, unjudged(colourPixel(a, i), colourPixel(b, j)));
       };
       if (opt.max_hole > 0) {
         bridge(1, u, w - 1 - u);

@@ -54,8 +54,9 @@ float linkTolerance(const LinkOptions& opt, float z);
 // `creases` (optional) receives the pixel pairs whose link was cut at a crease or between two colours.
 // `rows` (optional): `normals` is still being computed on another thread; each row's links wait
 // for the normals they compare.
-// `colour_edges` (optional) receives the smooth links cut because their colour edge was (step 5
-// asks whether each side could be an object of its own, rejoinStandingParts).
+// `colour_edges` (optional) receives the smooth links cut because the colour edge they lie on was
+// judged two objects' (step 5 asks whether each side could be an object of its own,
+// rejoinStandingParts).
 std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::vector<char>& keep,
                                              const NormalImage& normals, const LinkOptions& opt,
                                              std::vector<std::pair<int, int>>* creases = nullptr,
