@@ -114,19 +114,36 @@ void colourEdgesOfObjects(const io::Cloud& cloud, const std::vector<char>& keep,
   }
 }
 
-}  // namespace
-
-bool pixelsOfTwoObjects(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b) {
-  // Step 7's bound on one object's colours (part_colour.hpp), here pixel to pixel: pixels either
-  // side of a crease in one object differ as its faces and its print do, not only as one material
-  // does. Below kMinBrightness (r + g + b) a pixel's chromaticity is noise (a few levels of sensor
-  // noise over r + g + b), as in the shade of a crease, and says nothing.
+// Whether two pixels' chromaticities differ by `bound` or more. Below kMinBrightness (r + g + b) a
+// pixel's chromaticity is noise (a few levels of sensor noise over r + g + b), as in the shade of a
+// crease, and says nothing.
+bool chromaticitiesApart(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b, float bound) {
   constexpr int kMinBrightness = 90;
   const int sa = a.r + a.g + a.b, sb = b.r + b.g + b.b;
   if (sa < kMinBrightness || sb < kMinBrightness) return false;
   const float dr = static_cast<float>(a.r) / sa - static_cast<float>(b.r) / sb;
   const float dg = static_cast<float>(a.g) / sa - static_cast<float>(b.g) / sb;
-  return dr * dr + dg * dg >= kOneObjectChroma * kOneObjectChroma;
+  return dr * dr + dg * dg >= bound * bound;
+}
+
+// Convexity test of Stein et al., "Object Partitioning using Local Convexity" (CVPR 2014): with
+// normals towards the viewer, (n_a - n_b) . (x_a - x_b) > 0 for a convex edge.
+bool concaveEdge(const Eigen::Vector3f& na, const Eigen::Vector3f& nb, const Eigen::Vector3f& d) {
+  return (na - nb).dot(d) < 0;
+}
+
+}  // namespace
+
+bool pixelsOfTwoObjects(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b) {
+  // Step 7's bound on one object's colours (part_colour.hpp), here pixel to pixel: pixels either
+  // side of a crease in one object differ as its faces and its print do, not only as one material
+  // does.
+  return chromaticitiesApart(a, b, kOneObjectChroma);
+}
+
+bool pixelsOfTwoMaterials(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b) {
+  // Step 5's bound on one material (part_colour.hpp), pixel to pixel.
+  return chromaticitiesApart(a, b, kOneMaterialChroma);
 }
 
 float linkTolerance(const LinkOptions& opt, float z) {
@@ -156,6 +173,24 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
   // normals' offset), when it is above the support too (beyond an object's edge lies the table's
   // colour), else the link's own pixel `end` on that side.
   auto colourPixel = [&](int at, int end) { return keep[at] ? at : end; };
+  // Whether the surface bends on concavely beyond either side of the crease whose normals are
+  // compared at (ua, va) and (ub, vb): between there and `offset` pixels farther out, the normals
+  // differ by the crease angle too, in a concave edge. So they do in the inside of a bowl or a mug,
+  // at the root of a handle or under a lid's lip, one object curving on; two convex objects in
+  // contact meet in a crease between surfaces that do not. Where there is no normal farther out (the
+  // object's edge), it does not.
+  auto concaveBeyond = [&](int ua, int va, int ub, int vb) {
+    auto bends = [&](int u1, int v1, int u2, int v2) {
+      if (!ni.valid(u2, v2)) return false;
+      const Eigen::Vector3f& n1 = ni.at(u1, v1);
+      const Eigen::Vector3f& n2 = ni.at(u2, v2);
+      return n1.dot(n2) < opt.concave_cos &&
+             concaveEdge(n1, n2, cloud[v1 * w + u1].getVector3fMap() - cloud[v2 * w + u2].getVector3fMap());
+    };
+    if (va == vb)  // a link along a row
+      return bends(ua, va, std::max(0, ua - opt.offset), va) || bends(ub, vb, std::min(w - 1, ub + opt.offset), vb);
+    return bends(ua, va, ua, std::max(0, va - opt.offset)) || bends(ub, vb, ub, std::min(h - 1, vb + opt.offset));
+  };
   // The link from i to j, its normals compared at (ua, va) and (ub, vb).
   auto crease = [&](int i, int j, int ua, int va, int ub, int vb) {
     if (!ni.valid(ua, va) || !ni.valid(ub, vb)) return unjudged(i, j);
@@ -168,12 +203,13 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     if (na.dot(nb) >= opt.concave_cos) return smooth();
     const bool up = std::max(na.dot(opt.support_normal), nb.dot(opt.support_normal)) >= kFacesUpCos;
     // Where neither side faces up (two objects side by side in contact, or the faces of one object),
-    // the crease is cut only between two objects' colours (LinkOptions::support_normal).
-    if (!up && !pixelsOfTwoObjects(cloud[a], cloud[b])) return kNone;
+    // the crease is cut between two objects' colours, and between two materials of like colour where
+    // the surface does not bend on concavely beyond it (LinkOptions::support_normal).
+    if (!up && !pixelsOfTwoObjects(cloud[a], cloud[b]) &&
+        (!pixelsOfTwoMaterials(cloud[a], cloud[b]) || concaveBeyond(ua, va, ub, vb)))
+      return kNone;
     const Eigen::Vector3f d = cloud[a].getVector3fMap() - cloud[b].getVector3fMap();
-    // Convexity test of Stein et al., "Object Partitioning using Local Convexity" (CVPR 2014):
-    // with normals towards the viewer, (n_a - n_b) . (x_a - x_b) > 0 for a convex edge.
-    if ((na - nb).dot(d) >= 0 || d.norm() >= 0.15f) return up ? kNone : smooth();
+    if (!concaveEdge(na, nb, d) || d.norm() >= 0.15f) return up ? kNone : smooth();
     return up ? kUpCrease : kColourCut;
   };
   std::vector<std::pair<int, int>> colour_cuts, smooth_colour;
@@ -185,9 +221,10 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
   };
   constexpr int kBand = 32;
   for (int v = 0; v < h; ++v) {
-    // The lowest row a crease test of row v reads. The links are faster than the normals: waiting
-    // for each row put this thread to sleep and woke it once per row, so it waits for a band.
-    const int needed = std::min(h - 1, v + 1 + opt.offset);
+    // The lowest row a crease test of row v reads (concaveBeyond reads `offset` farther). The links
+    // are faster than the normals: waiting for each row put this thread to sleep and woke it once
+    // per row, so it waits for a band.
+    const int needed = std::min(h - 1, v + 1 + 2 * opt.offset);
     if (rows && rows->done() < needed) rows->waitFor(std::min(h - 1, needed + kBand));
     const char* row = keep.data() + static_cast<std::size_t>(v) * w;
     for (int u = nextSet(row, 0, w); u < w; u = nextSet(row, u + 1, w)) {

@@ -2,7 +2,8 @@
 // Region growing on the pixel grid: the parts that neighbouring pixels link into, a link being cut
 // at a depth jump, at a concave crease with an up-facing side, or between two objects' colours at
 // an upright crease or where the normals cannot judge the link, and along the rest of a colour
-// edge that such cuts mark along half of its links or more.
+// edge that such cuts mark along half of its links or more; and between two materials at an
+// upright crease where the surface does not bend on beyond it.
 #include <utility>
 #include <vector>
 
@@ -26,10 +27,12 @@ struct LinkOptions {
   // two ends of one surface across its hole being of one.
   int max_hole = 10;
   // Creases where one side faces up (within 15 degrees of the support normal) are cut: an object
-  // rests on another's upward face. A crease between side faces is cut only where the pixels
-  // either side could not be one object's (pixelsOfTwoObjects): a concave dent in one object (a
-  // bottle's grip) runs between side faces of one colour, two objects side by side in contact
-  // seldom are of one colour.
+  // rests on another's upward face. A crease between side faces is cut where the pixels either
+  // side could not be one object's (pixelsOfTwoObjects), and where they are of two materials
+  // (pixelsOfTwoMaterials) and the surface does not bend on concavely beyond the crease on either
+  // side: a concave dent in one object (a bottle's grip) runs between side faces of one colour,
+  // and a bowl's or a mug's inside, a handle's root or a lid's lip curve on; two objects side by
+  // side in contact seldom are of one material, and meet where their convex surfaces end.
   // Zero: no support plane known, no crease is cut.
   Eigen::Vector3f support_normal = Eigen::Vector3f::Zero();
   // Fewest pixels of an object (--min-cluster-size): a cut between two colours that would leave
@@ -40,6 +43,8 @@ struct LinkOptions {
 // Whether two pixels' chromaticities (r, g over r + g + b) differ by the one-object bound
 // (kOneObjectChroma) or more, both being bright enough (r + g + b >= 90) to tell.
 bool pixelsOfTwoObjects(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b);
+// The same by the one-material bound (kOneMaterialChroma).
+bool pixelsOfTwoMaterials(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b);
 
 // Largest distance two neighbouring pixels may be apart and still be one surface, at depth z.
 float linkTolerance(const LinkOptions& opt, float z);

@@ -1,6 +1,7 @@
 // The links of step 4 (region_growing.hpp) at a concave crease between two side faces: cut between
-// two objects' colours, kept within one object's, kept where the pixels are too dark to tell or
-// where the cut would leave a piece smaller than an object. A hand-made inside corner (two upright
+// two objects' colours, and between two materials where the faces do not bend on beyond it; kept
+// within one material, kept where the pixels are too dark to tell or where the cut would leave a
+// piece smaller than an object. A hand-made inside corner (two upright
 // faces of 20 x 10 pixels meeting at 90 degrees, the corner farthest from the camera), its normals
 // given, so the answer is known. The links no crease test can judge (across a hole, or without
 // normals) ask the same about colour, on a hand-made flat face.
@@ -25,20 +26,31 @@ struct Colour {
 
 constexpr int kCols = 40, kRows = 10;
 
-// The parts of the corner, pieces of fewer than `min_part` pixels not being objects.
-std::vector<std::vector<int>> cornerParts(Colour left, Colour right, std::size_t min_part) {
+// The parts of the corner, pieces of fewer than `min_part` pixels not being objects. `bent`: the
+// faces curve on concavely, 6 degrees a pixel from +-30 at the corner to +-75, as the inside of a
+// mug or the root of a handle does, instead of being flat at +-45.
+std::vector<std::vector<int>> cornerParts(Colour left, Colour right, std::size_t min_part, bool bent = false) {
   auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 0);
   std::vector<char> keep(static_cast<std::size_t>(kCols) * kRows, 1);
+  // The faces' slope dz/dx by column, its normal (sin, 0, -cos) of the slope's angle.
+  std::vector<float> angle(kCols), z(kCols);
+  for (int u = 0; u < kCols; ++u) {
+    const int from_corner = u < kCols / 2 ? kCols / 2 - 1 - u : u - kCols / 2;
+    const float deg = bent ? std::min(75.0f, 30.0f + 6.0f * static_cast<float>(from_corner)) : 45.0f;
+    angle[u] = (u < kCols / 2 ? deg : -deg) * static_cast<float>(M_PI) / 180.0f;
+  }
+  z[kCols / 2] = 1.04f;  // the corner, farthest from the camera
+  for (int u = kCols / 2 + 1; u < kCols; ++u) z[u] = z[u - 1] + 0.002f * std::tan(angle[u]);
+  for (int u = kCols / 2 - 1; u >= 0; --u) z[u] = z[u + 1] - 0.002f * std::tan(angle[u]);
   for (int v = 0; v < kRows; ++v)
     for (int u = 0; u < kCols; ++u) {
       auto& p = s.cloud[static_cast<std::size_t>(v) * kCols + u];
-      const bool on_left = u < kCols / 2;
       p.x = 0.002f * static_cast<float>(u - kCols / 2);
       p.y = 0.002f * static_cast<float>(v - kRows / 2);
-      p.z = 1.04f - std::abs(p.x);
-      const Colour c = on_left ? left : right;
+      p.z = z[u];
+      const Colour c = u < kCols / 2 ? left : right;
       p.r = c.r, p.g = c.g, p.b = c.b;
-      s.normals.normal.emplace_back(on_left ? 0.7071f : -0.7071f, 0.0f, -0.7071f);
+      s.normals.normal.emplace_back(std::sin(angle[u]), 0.0f, -std::cos(angle[u]));
       s.normals.valid_.push_back(1);
     }
   LinkOptions lo;
@@ -90,10 +102,21 @@ TEST(RegionGrowing, ACutThatLeavesLessThanAnObjectIsNotMade) {
   EXPECT_EQ(cornerParts({200, 40, 40}, {40, 60, 200}, 300).size(), 1u);
 }
 
-TEST(RegionGrowing, AnUprightCreaseWithinOneObjectsColoursIsNotCut) {
+TEST(RegionGrowing, AnUprightCreaseWithinOneMaterialIsNotCut) {
   EXPECT_TRUE(cornerJoined({200, 40, 40}, {200, 40, 40}));
   EXPECT_TRUE(cornerJoined({200, 40, 40}, {190, 45, 42}));  // 0.03 apart in chromaticity
-  EXPECT_TRUE(cornerJoined({200, 40, 40}, {200, 65, 45}));  // 0.10: another face or print of one object
+}
+
+// 0.10 apart: within what one object's faces and print differ by, but two materials; the faces of
+// one convex object do not meet in an inside corner, two objects side by side do.
+TEST(RegionGrowing, AnUprightCreaseBetweenTwoMaterialsIsCutWhereTheSurfacesEndThere) {
+  EXPECT_FALSE(cornerJoined({200, 40, 40}, {200, 65, 45}));
+}
+
+TEST(RegionGrowing, AnUprightCreaseBetweenTwoMaterialsIsNotCutWhereTheSurfaceBendsOnBeyondIt) {
+  EXPECT_TRUE(sidesJoined(cornerParts({200, 40, 40}, {200, 65, 45}, 50, true), 5));
+  // Between two objects' colours the crease is cut all the same.
+  EXPECT_FALSE(sidesJoined(cornerParts({200, 40, 40}, {40, 60, 200}, 50, true), 5));
 }
 
 TEST(RegionGrowing, PixelsTooDarkToTellDoNotCut) {
@@ -168,8 +191,10 @@ TEST(RegionGrowing, TwoObjectsByChromaticity) {
   a.r = 200, a.g = 40, a.b = 40;
   b.r = 100, b.g = 20, b.b = 20;  // the same colour in shade: one material
   EXPECT_FALSE(pixelsOfTwoObjects(a, b));
+  EXPECT_FALSE(pixelsOfTwoMaterials(a, b));
   b.r = 200, b.g = 65, b.b = 45;  // 0.10 apart: within what one object's faces and print differ by
   EXPECT_FALSE(pixelsOfTwoObjects(a, b));
+  EXPECT_TRUE(pixelsOfTwoMaterials(a, b));
   b.r = 40, b.g = 60, b.b = 200;
   EXPECT_TRUE(pixelsOfTwoObjects(a, b));
 }
