@@ -202,14 +202,15 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     };
     if (na.dot(nb) >= opt.concave_cos) return smooth();
     const bool up = std::max(na.dot(opt.support_normal), nb.dot(opt.support_normal)) >= kFacesUpCos;
+    const Eigen::Vector3f d = cloud[a].getVector3fMap() - cloud[b].getVector3fMap();
+    const bool concave = concaveEdge(na, nb, d) && d.norm() < 0.15f;
     // Where neither side faces up (two objects side by side in contact, or the faces of one object),
     // the crease is cut between two objects' colours, and between two materials of like colour where
     // the surface does not bend on concavely beyond it (LinkOptions::support_normal).
     if (!up && !pixelsOfTwoObjects(cloud[a], cloud[b]) &&
-        (!pixelsOfTwoMaterials(cloud[a], cloud[b]) || concaveBeyond(ua, va, ub, vb)))
+        !(concave && pixelsOfTwoMaterials(cloud[a], cloud[b]) && !concaveBeyond(ua, va, ub, vb)))
       return kNone;
-    const Eigen::Vector3f d = cloud[a].getVector3fMap() - cloud[b].getVector3fMap();
-    if (!concaveEdge(na, nb, d) || d.norm() >= 0.15f) return up ? kNone : smooth();
+    if (!concave) return up ? kNone : smooth();
     return up ? kUpCrease : kColourCut;
   };
   std::vector<std::pair<int, int>> colour_cuts, smooth_colour;
