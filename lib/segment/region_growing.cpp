@@ -207,9 +207,11 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     // Where neither side faces up (two objects side by side in contact, or the faces of one object),
     // the crease is cut between two objects' colours, and between two materials of like colour where
     // the surface does not bend on concavely beyond it (LinkOptions::support_normal).
-    if (!up && !pixelsOfTwoObjects(cloud[a], cloud[b]) &&
-        !(concave && pixelsOfTwoMaterials(cloud[a], cloud[b]) && !concaveBeyond(ua, va, ub, vb)))
-      return kNone;
+    if (!up) {
+      const bool two_sides = pixelsOfTwoObjects(cloud[a], cloud[b]) ||
+                             (concave && pixelsOfTwoMaterials(cloud[a], cloud[b]) && !concaveBeyond(ua, va, ub, vb));
+      if (!two_sides) return kNone;
+    }
     if (!concave) return up ? kNone : smooth();
     return up ? kUpCrease : kColourCut;
   };

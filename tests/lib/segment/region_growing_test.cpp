@@ -1,9 +1,9 @@
 // The links of step 4 (region_growing.hpp) at a concave crease between two side faces: cut between
 // two objects' colours, and between two materials where the faces do not bend on beyond it; kept
 // within one material, kept where the pixels are too dark to tell or where the cut would leave a
-// piece smaller than an object. A hand-made inside corner (two upright
-// faces of 20 x 10 pixels meeting at 90 degrees, the corner farthest from the camera), its normals
-// given, so the answer is known. The links no crease test can judge (across a hole, or without
+// piece smaller than an object. A hand-made inside corner (two upright faces of 20 x 10 pixels
+// meeting at 90 degrees, or curving on, the corner farthest from the camera), its normals given,
+// so the answer is known. The links no crease test can judge (across a hole, or without
 // normals) ask the same about colour, on a hand-made flat face.
 #include <cmath>
 #include <cstdint>
