@@ -53,13 +53,14 @@ Segmentation segmentOnSupport(const io::Cloud& cloud, const SegmentOptions& opt,
   lo.offset = opt.normal_window;
   lo.min_part = static_cast<std::size_t>(opt.min_cluster_size);
   if (seg.support) lo.support_normal = seg.support->coefficients.head<3>();
-  std::vector<std::pair<int, int>> colour_edges;
+  std::vector<std::pair<int, int>> colour_edges, shape_edges;
   std::vector<std::vector<int>> parts = connectedParts(cloud, keep, normals, lo, nullptr,
-                                                       work.normals_beside_links ? &rows : nullptr, &colour_edges);
+                                                       work.normals_beside_links ? &rows : nullptr, &colour_edges,
+                                                       &shape_edges);
   if (normals_job.valid()) normals_job.get();
   if (seg.support)
-    parts = rejoinStandingParts(cloud, std::move(parts), colour_edges, seg.support->coefficients, kStandingHeight,
-                                &normals);
+    parts = rejoinStandingParts(cloud, std::move(parts), colour_edges, shape_edges, seg.support->coefficients,
+                                kStandingHeight, &normals);
 
   std::vector<std::vector<int>> big;
   for (auto& p : parts)

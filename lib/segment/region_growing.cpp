@@ -114,6 +114,28 @@ void colourEdgesOfObjects(const io::Cloud& cloud, const std::vector<char>& keep,
   }
 }
 
+// A cut that only the shape makes (an upright concave crease, the colours either side one object's)
+// is weaker evidence than two colours: a handle's root, the band under a lid's lip, the strip of
+// blended normals along a crease are cut off by it too. So a piece that only such cuts set apart
+// must be as large as kShapePieceObjects objects (`min_part` each), or it goes back across them to
+// the piece nearest its colour, as a piece below an object's size does across any cut. Unites those
+// links in `uf`; appends the shape cuts to `edges` (when given), for step 5.
+void shapeCutsOfObjects(const io::Cloud& cloud, const std::vector<char>& keep,
+                        const std::vector<std::pair<int, int>>& cuts, std::size_t min_part, UnionFind& uf,
+                        std::vector<std::pair<int, int>>* edges) {
+  constexpr std::size_t kShapePieceObjects = 3;
+  const Pieces p = piecesOf(cloud, keep, uf);
+  UnionFind back(p.parts.size());
+  if (joinSmallPieces(cloud, p, uf, cuts, kShapePieceObjects * min_part, back)) {
+    // Judged before any is united: the pixels' roots are as `p` found them.
+    std::vector<std::pair<int, int>> rejoined;
+    for (const auto& [a, b] : cuts)
+      if (back.find(p.slot[uf.find(a)]) == back.find(p.slot[uf.find(b)])) rejoined.emplace_back(a, b);
+    for (const auto& [a, b] : rejoined) uf.unite(a, b);
+  }
+  if (edges) edges->insert(edges->end(), cuts.begin(), cuts.end());
+}
+
 // Whether two pixels' chromaticities differ by `bound` or more. Below kMinBrightness (r + g + b) a
 // pixel's chromaticity is noise (a few levels of sensor noise over r + g + b), as in the shade of a
 // crease, and says nothing.
@@ -141,11 +163,6 @@ bool pixelsOfTwoObjects(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b) {
   return chromaticitiesApart(a, b, kOneObjectChroma);
 }
 
-bool pixelsOfTwoMaterials(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b) {
-  // Step 5's bound on one material (part_colour.hpp), pixel to pixel.
-  return chromaticitiesApart(a, b, kOneMaterialChroma);
-}
-
 float linkTolerance(const LinkOptions& opt, float z) {
   // 6 sigma of the axial noise: two samples of one surface differ by up to ~2 x 3 sigma.
   return std::max(opt.cluster_tolerance, 6.0f * io::kinectAxialSigma(z));
@@ -155,15 +172,17 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
                                              const NormalImage& ni, const LinkOptions& opt,
                                              std::vector<std::pair<int, int>>* creases,
                                              const NormalRows* rows,
-                                             std::vector<std::pair<int, int>>* colour_edges) {
+                                             std::vector<std::pair<int, int>>* colour_edges,
+                                             std::vector<std::pair<int, int>>* shape_edges) {
   // The frame's size from the cloud: `ni` may still be filled in (see `rows`).
   const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
   const float kFacesUpCos = std::cos(15.0f * static_cast<float>(M_PI) / 180.0f);
   UnionFind uf(cloud.size());
-  // Why a link is cut, if it is: a crease with a side facing up, or two objects' colours; or, kept
-  // for now, a link the normals find smooth (or convex) between two objects' colours, which the
-  // boundary it lies on decides (colourEdgesOfObjects).
-  enum Cut { kNone, kUpCrease, kColourCut, kSmoothColour };
+  // Why a link is cut, if it is: a crease with a side facing up, two objects' colours, or the shape
+  // alone (an upright crease the surface does not bend on beyond); or, kept for now, a link the
+  // normals find smooth (or convex) between two objects' colours, which the boundary it lies on
+  // decides (colourEdgesOfObjects).
+  enum Cut { kNone, kUpCrease, kColourCut, kShapeCut, kSmoothColour };
   // A link the normals cannot judge (across a hole, or with no normal on a side: beside a hole, at
   // a depth edge) is cut between two objects' colours, as an upright crease is: objects heaped
   // against each other meet across a few pixels without depth as often as in a crease, and such
@@ -205,22 +224,23 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     const Eigen::Vector3f d = cloud[a].getVector3fMap() - cloud[b].getVector3fMap();
     const bool concave = concaveEdge(na, nb, d) && d.norm() < 0.15f;
     // Where neither side faces up (two objects side by side in contact, or the faces of one object),
-    // the crease is cut between two objects' colours, and between two materials of like colour where
-    // the surface does not bend on concavely beyond it (LinkOptions::support_normal).
-    if (!up) {
-      const bool two_sides = pixelsOfTwoObjects(cloud[a], cloud[b]) ||
-                             (concave && pixelsOfTwoMaterials(cloud[a], cloud[b]) && !concaveBeyond(ua, va, ub, vb));
-      if (!two_sides) return kNone;
-    }
+    // the crease is cut between two objects' colours, and, of any colours, where the surface does
+    // not bend on concavely beyond it (LinkOptions::support_normal).
+    if (!up && !pixelsOfTwoObjects(cloud[a], cloud[b])) return concave && !concaveBeyond(ua, va, ub, vb) ? kShapeCut : kNone;
     if (!concave) return up ? kNone : smooth();
     return up ? kUpCrease : kColourCut;
   };
-  std::vector<std::pair<int, int>> colour_cuts, smooth_colour;
+  // `colour_cuts`: the cuts a piece too small to be an object goes back across (below), the shape
+  // cuts among them (also in `shape_cuts`).
+  std::vector<std::pair<int, int>> colour_cuts, smooth_colour, shape_cuts;
   auto link = [&](int i, int j, Cut cut) {
     if (cut == kNone) uf.unite(i, j);
     else if (cut == kSmoothColour) smooth_colour.emplace_back(i, j);
     else if (cut == kColourCut) colour_cuts.emplace_back(i, j);
-    else if (creases) creases->emplace_back(i, j);
+    else if (cut == kShapeCut) {
+      colour_cuts.emplace_back(i, j);
+      shape_cuts.emplace_back(i, j);
+    } else if (creases) creases->emplace_back(i, j);
   };
   constexpr int kBand = 32;
   for (int v = 0; v < h; ++v) {
@@ -266,6 +286,7 @@ std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::
     }
   }
   if (!smooth_colour.empty()) colourEdgesOfObjects(cloud, keep, smooth_colour, opt.min_part, uf, colour_cuts, colour_edges);
+  if (!shape_cuts.empty()) shapeCutsOfObjects(cloud, keep, shape_cuts, opt.min_part, uf, shape_edges);
   Pieces p = piecesOf(cloud, keep, uf);
   if (colour_cuts.empty()) return std::move(p.parts);
   // A cut between two colours that leaves a piece too small to be an object is not made: the

@@ -2,8 +2,8 @@
 // Region growing on the pixel grid: the parts that neighbouring pixels link into, a link being cut
 // at a depth jump, at a concave crease with an up-facing side, or between two objects' colours at
 // an upright crease or where the normals cannot judge the link, and along the rest of a colour
-// edge that such cuts mark along half of its links or more; and between two materials at an
-// upright crease where the surface does not bend on beyond it.
+// edge that such cuts mark along half of its links or more; and, of any colours, at an upright
+// crease where the surface does not bend on beyond it.
 #include <utility>
 #include <vector>
 
@@ -28,12 +28,11 @@ struct LinkOptions {
   int max_hole = 10;
   // Creases where one side faces up (within 15 degrees of the support normal) are cut: an object
   // rests on another's upward face. A crease between side faces is cut where the pixels either
-  // side could not be one object's (pixelsOfTwoObjects), and where they are of two materials
-  // (pixelsOfTwoMaterials) and the surface does not bend on concavely beyond the crease on either
-  // side: a concave dent in one object (a bottle's grip) runs between side faces of one colour,
-  // and a bowl's or a mug's inside, a handle's root or a lid's lip curve on; two objects side by
-  // side in contact seldom are of one material, and meet where their convex surfaces end.
-  // Zero: no support plane known, no crease is cut.
+  // side could not be one object's (pixelsOfTwoObjects), and, whatever their colours, where the
+  // surface does not bend on concavely beyond the crease on either side: two convex objects side
+  // by side in contact meet where their surfaces end, while a bowl's or a mug's inside, a bottle's
+  // grip, a handle's root or a lid's lip curve on. A piece that only such a shape cut sets apart
+  // must be three objects large (connectedParts). Zero: no support plane known, no crease is cut.
   Eigen::Vector3f support_normal = Eigen::Vector3f::Zero();
   // Fewest pixels of an object (--min-cluster-size): a cut between two colours that would leave
   // a smaller piece is not made (connectedParts).
@@ -43,8 +42,6 @@ struct LinkOptions {
 // Whether two pixels' chromaticities (r, g over r + g + b) differ by the one-object bound
 // (kOneObjectChroma) or more, both being bright enough (r + g + b >= 90) to tell.
 bool pixelsOfTwoObjects(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b);
-// The same by the one-material bound (kOneMaterialChroma).
-bool pixelsOfTwoMaterials(const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b);
 
 // Largest distance two neighbouring pixels may be apart and still be one surface, at depth z.
 float linkTolerance(const LinkOptions& opt, float z);
@@ -55,17 +52,21 @@ float linkTolerance(const LinkOptions& opt, float z);
 // more is cut along the rest too, where the normals find it smooth (objects in flush contact); one
 // that they mark less is one object's print. Components in first-pixel order;
 // indices ascending within each. A piece smaller than LinkOptions::min_part that only a cut between
-// two colours set apart goes back across it, to the part nearest its mean chromaticity.
+// two colours set apart goes back across it, to the part nearest its mean chromaticity; so does a
+// piece smaller than three times that which only cuts by shape set apart.
 // `creases` (optional) receives the pixel pairs whose link was cut at a crease or between two colours.
 // `rows` (optional): `normals` is still being computed on another thread; each row's links wait
 // for the normals they compare.
 // `colour_edges` (optional) receives the smooth links cut because the colour edge they lie on was
 // judged two objects' (step 5 asks whether each side could be an object of its own,
 // rejoinStandingParts).
+// `shape_edges` (optional) receives the links cut by shape alone (step 5 asks whether a piece they
+// set apart is held up by anything, rejoinStandingParts).
 std::vector<std::vector<int>> connectedParts(const io::Cloud& cloud, const std::vector<char>& keep,
                                              const NormalImage& normals, const LinkOptions& opt,
                                              std::vector<std::pair<int, int>>* creases = nullptr,
                                              const NormalRows* rows = nullptr,
-                                             std::vector<std::pair<int, int>>* colour_edges = nullptr);
+                                             std::vector<std::pair<int, int>>* colour_edges = nullptr,
+                                             std::vector<std::pair<int, int>>* shape_edges = nullptr);
 
 }  // namespace ccvfh::segment

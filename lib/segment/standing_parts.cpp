@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "segment/footprint_polygon.hpp"
 #include "segment/part_colour.hpp"
@@ -48,6 +49,7 @@ float coveredFromAbove(const io::Cloud& cloud, const Eigen::Vector3f& up, const 
 
 std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
                                                   const std::vector<std::pair<int, int>>& colour_edges,
+                                                  const std::vector<std::pair<int, int>>& shape_edges,
                                                   const Eigen::Vector4f& support, float standing_height,
                                                   const NormalImage* normals) {
   const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
@@ -72,12 +74,17 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
     std::nth_element(height.begin(), height.end() - 1 - q, height.end());
     top[k] = height[height.size() - 1 - q];
   }
-  // The pairs of parts step 4 set apart at a colour edge judged as a whole (region_growing.hpp).
-  std::set<std::pair<int, int>> colour_edge;
-  for (const auto& [a, b] : colour_edges) {
-    const int pa = owner[a], pb = owner[b];
-    if (pa >= 0 && pb >= 0 && pa != pb) colour_edge.emplace(std::min(pa, pb), std::max(pa, pb));
-  }
+  // The pairs of parts step 4 set apart at a colour edge judged as a whole, and by shape alone
+  // (region_growing.hpp).
+  auto partPairs = [&](const std::vector<std::pair<int, int>>& links) {
+    std::set<std::pair<int, int>> pairs;
+    for (const auto& [a, b] : links) {
+      const int pa = owner[a], pb = owner[b];
+      if (pa >= 0 && pb >= 0 && pa != pb) pairs.emplace(std::min(pa, pb), std::max(pa, pb));
+    }
+    return pairs;
+  };
+  const std::set<std::pair<int, int>> colour_edge = partPairs(colour_edges), shape_edge = partPairs(shape_edges);
   std::map<std::pair<int, int>, int> touching;
   // Pixel pairs one above the other in the image: (upper part, lower part) when the upper pixel is
   // nearer by more than the links' reach (2 cm), and any other vertical contact, by unordered pair.
@@ -126,8 +133,22 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
     }
     return n_up >= 50;
   };
+  // Whether `hanging` is held up by nothing of `other`: seen level with or in front of it (a part
+  // seen behind another may just have its bottom hidden by it) with no up-facing surface of it just
+  // under its lowest points.
+  auto hangsFrom = [&](int hanging, int other) {
+    return meanDepth(hanging) <= meanDepth(other) + 0.03f && !supports(other, bottom[hanging]);
+  };
+  // (b)'s candidates, (hanging part, standing part, pixels where they touch).
+  std::vector<std::tuple<int, int, int>> hangs_from;
   for (const auto& [pair, count] : touching) {
     if (count < 5) continue;
+    // (c): two parts that only step 4's shape cut set apart, neither standing (slats of one blind,
+    // a lid's band and its top), are one unless one is held up by the other.
+    if (normals && shape_edge.count(pair) && !standing[pair.first] && !standing[pair.second]) {
+      if (hangsFrom(pair.first, pair.second) || hangsFrom(pair.second, pair.first)) uf.unite(pair.first, pair.second);
+      continue;
+    }
     // Every rule below joins parts of one object; parts of two materials are two objects. But
     // for (b): parts that only the colour edge between them set apart are two objects only if the
     // one that does not stand is held up by something else (a cap of another colour on a bottle).
@@ -137,10 +158,7 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
     if (hangs) {
       const int hanging = standing[pair.first] ? pair.second : pair.first;
       const int other = hanging == pair.first ? pair.second : pair.first;
-      // A part seen behind the other may just have its bottom hidden by it: only a part level
-      // with or in front of the other can be judged unsupported.
-      if (meanDepth(hanging) <= meanDepth(other) + 0.03f && !supports(other, bottom[hanging]))
-        uf.unite(pair.first, pair.second);
+      if (hangsFrom(hanging, other)) hangs_from.emplace_back(hanging, other, count);
       continue;
     }
     if (!standing[pair.first] || !standing[pair.second]) continue;
@@ -164,6 +182,15 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
     // An open container's inside and outside end at the same rim (see the header for the caveat).
     if (std::abs(top[pair.first] - top[pair.second]) < 0.01f && count >= 20) uf.unite(pair.first, pair.second);
   }
+  // (b): a hanging part is part of one object, the standing part it touches most (ties: the first
+  // pair). Joined to every part it hangs from, a piece touching two objects (a box's corner cut off
+  // in front of a blind) would join the two.
+  std::map<int, std::pair<int, int>> held_by;  // hanging part -> (pixels touching, standing part)
+  for (const auto& [hanging, other, count] : hangs_from) {
+    const auto it = held_by.find(hanging);
+    if (it == held_by.end() || count > it->second.first) held_by[hanging] = {count, other};
+  }
+  for (const auto& [hanging, held] : held_by) uf.unite(hanging, held.second);
   return joinParts(parts, uf);
 }
 

@@ -24,11 +24,15 @@ namespace ccvfh::segment {
 // wall it hides. (b) with
 // `normals`: a part that does not stand on the table and has no up-facing surface (15 degrees) of
 // the part it touches just under its lowest points is not carried by it: nothing holds it up but
-// that part (a bottle's handle cut off at a depth jump), so it is joined to it; of any colour when
-// the two were set apart only by a colour edge step 4 judged as a whole (`colour_edges`, pixel
-// pairs across it: connectedParts): a bottle's cap of another colour.
+// that part (a bottle's handle cut off at a depth jump), so it is joined to it, and only to the
+// standing part it touches along the most pixels; of any colour when the two were set apart only
+// by a colour edge step 4 judged as a whole (`colour_edges`, pixel pairs across it:
+// connectedParts): a bottle's cap of another colour. (c) with `normals`: two parts that only
+// step 4's shape cut set apart (`shape_edges`), neither standing, are joined unless one is held
+// up by the other as in (b): slats of one blind, a lid's band and its top.
 std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
                                                   const std::vector<std::pair<int, int>>& colour_edges,
+                                                  const std::vector<std::pair<int, int>>& shape_edges,
                                                   const Eigen::Vector4f& support, float standing_height,
                                                   const NormalImage* normals = nullptr);
 

@@ -1,7 +1,6 @@
 // The links of step 4 (region_growing.hpp) at a concave crease between two side faces: cut between
-// two objects' colours, and between two materials where the faces do not bend on beyond it; kept
-// within one material, kept where the pixels are too dark to tell or where the cut would leave a
-// piece smaller than an object. A hand-made inside corner (two upright faces of 20 x 10 pixels
+// two objects' colours, and of any colours where the faces do not bend on beyond it; kept where
+// the cut would leave a piece smaller than an object (three objects, for a cut by shape alone). A hand-made inside corner (two upright faces of 20 x 10 pixels
 // meeting at 90 degrees, or curving on, the corner farthest from the camera), its normals given,
 // so the answer is known. The links no crease test can judge (across a hole, or without
 // normals) ask the same about colour, on a hand-made flat face.
@@ -102,25 +101,35 @@ TEST(RegionGrowing, ACutThatLeavesLessThanAnObjectIsNotMade) {
   EXPECT_EQ(cornerParts({200, 40, 40}, {40, 60, 200}, 300).size(), 1u);
 }
 
-TEST(RegionGrowing, AnUprightCreaseWithinOneMaterialIsNotCut) {
-  EXPECT_TRUE(cornerJoined({200, 40, 40}, {200, 40, 40}));
-  EXPECT_TRUE(cornerJoined({200, 40, 40}, {190, 45, 42}));  // 0.03 apart in chromaticity
-}
-
-// 0.10 apart: within what one object's faces and print differ by, but two materials; the faces of
-// one convex object do not meet in an inside corner, two objects side by side do.
-TEST(RegionGrowing, AnUprightCreaseBetweenTwoMaterialsIsCutWhereTheSurfacesEndThere) {
+// Two convex objects side by side in contact meet where their surfaces end, whatever their
+// colours: of one colour, 0.03 and 0.10 apart in chromaticity (within what one object's faces and
+// print differ by), the faces of one convex object never meet in an inside corner.
+TEST(RegionGrowing, AnUprightCreaseIsCutWhereTheSurfacesEndThereWhateverTheColours) {
+  EXPECT_FALSE(cornerJoined({200, 40, 40}, {200, 40, 40}));
+  EXPECT_FALSE(cornerJoined({200, 40, 40}, {190, 45, 42}));
   EXPECT_FALSE(cornerJoined({200, 40, 40}, {200, 65, 45}));
 }
 
-TEST(RegionGrowing, AnUprightCreaseBetweenTwoMaterialsIsNotCutWhereTheSurfaceBendsOnBeyondIt) {
+TEST(RegionGrowing, AnUprightCreaseIsNotCutWhereTheSurfaceBendsOnBeyondIt) {
+  EXPECT_TRUE(sidesJoined(cornerParts({200, 40, 40}, {200, 40, 40}, 50, true), 5));
   EXPECT_TRUE(sidesJoined(cornerParts({200, 40, 40}, {200, 65, 45}, 50, true), 5));
   // Between two objects' colours the crease is cut all the same.
   EXPECT_FALSE(sidesJoined(cornerParts({200, 40, 40}, {40, 60, 200}, 50, true), 5));
 }
 
-TEST(RegionGrowing, PixelsTooDarkToTellDoNotCut) {
-  EXPECT_TRUE(cornerJoined({40, 8, 8}, {8, 12, 40}));  // r + g + b 56 and 60
+// Each face is 200 pixels: cut off by shape alone, a piece must be three objects large (150 with
+// objects of 50 pixels, 210 with objects of 70); between two objects' colours, one object large.
+TEST(RegionGrowing, APieceThatOnlyItsShapeSetsApartIsThreeObjectsLarge) {
+  EXPECT_FALSE(cornerJoined({200, 40, 40}, {200, 40, 40}, 50));
+  EXPECT_TRUE(cornerJoined({200, 40, 40}, {200, 40, 40}, 70));
+  EXPECT_EQ(cornerParts({200, 40, 40}, {200, 40, 40}, 70).size(), 1u);
+  EXPECT_FALSE(cornerJoined({200, 40, 40}, {40, 60, 200}, 70));
+}
+
+// Pixels too dark to have a colour (r + g + b 56 and 60) are judged by the shape alone.
+TEST(RegionGrowing, PixelsTooDarkToTellAreJudgedByTheShapeAlone) {
+  EXPECT_FALSE(cornerJoined({40, 8, 8}, {8, 12, 40}));
+  EXPECT_TRUE(sidesJoined(cornerParts({40, 8, 8}, {8, 12, 40}, 50, true), 5));
 }
 
 // A flat face towards the camera, left and right halves in two colours, with either a hole of two
@@ -191,10 +200,8 @@ TEST(RegionGrowing, TwoObjectsByChromaticity) {
   a.r = 200, a.g = 40, a.b = 40;
   b.r = 100, b.g = 20, b.b = 20;  // the same colour in shade: one material
   EXPECT_FALSE(pixelsOfTwoObjects(a, b));
-  EXPECT_FALSE(pixelsOfTwoMaterials(a, b));
   b.r = 200, b.g = 65, b.b = 45;  // 0.10 apart: within what one object's faces and print differ by
   EXPECT_FALSE(pixelsOfTwoObjects(a, b));
-  EXPECT_TRUE(pixelsOfTwoMaterials(a, b));
   b.r = 40, b.g = 60, b.b = 200;
   EXPECT_TRUE(pixelsOfTwoObjects(a, b));
 }

@@ -42,7 +42,7 @@ const Eigen::Vector4f kSupport(0, -1, 0, 0);  // height = -y
 
 TEST(StandingParts, SameRimOfOneMaterialIsOneObject) {
   const TwoWalls s = twoWalls(200, 60, 40, 150, 45, 30);  // one red-orange, the shaded side darker
-  const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, kSupport, 0.032f);
+  const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kSupport, 0.032f);
   ASSERT_EQ(joined.size(), 1u);
   EXPECT_EQ(joined[0].size(), 800u);
 }
@@ -50,7 +50,7 @@ TEST(StandingParts, SameRimOfOneMaterialIsOneObject) {
 TEST(StandingParts, EquallyTallObjectsOfTwoColoursStayApart) {
   // A white mug in front of a red cap, the same height: Washington table_1, most frames.
   const TwoWalls s = twoWalls(230, 225, 220, 200, 30, 30);
-  const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, kSupport, 0.032f);
+  const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kSupport, 0.032f);
   EXPECT_EQ(joined.size(), 2u);
 }
 
@@ -80,7 +80,7 @@ ccvfh::segment::testing::HandMadeFrame flaredBowl(float wall_depth) {
 TEST(StandingParts, AFlaredRimAndTheWallItHidesAreOneObject) {
   // Washington table_1's bowl, frames 38-62: the wall under the rim lies within the rim's outline.
   const auto s = flaredBowl(1.03f);
-  const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, kSupport, 0.032f);
+  const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kSupport, 0.032f);
   ASSERT_EQ(joined.size(), 1u);
   EXPECT_EQ(joined[0].size(), 600u);
 }
@@ -89,7 +89,7 @@ TEST(StandingParts, APartSeenUnderAnotherButBeyondItsOutlineStaysApart) {
   // The same contact in the image, but the lower part stands 10 cm behind the upper one's outline:
   // an object seen below another that leans over it, not a wall hidden by its own rim.
   const auto s = flaredBowl(1.15f);
-  const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, kSupport, 0.032f);
+  const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kSupport, 0.032f);
   EXPECT_EQ(joined.size(), 2u);
 }
 
@@ -119,9 +119,74 @@ TEST(StandingParts, APartOfAnotherColourHeldUpByNothingElseIsJoinedWhenOnlyItsCo
   const auto s = cappedBottle();
   // Step 4 set the cap apart at its colour edge (a pixel pair across it, rows 7 and 8).
   const std::vector<std::pair<int, int>> edge{{7 * 20 + 10, 8 * 20 + 10}};
-  EXPECT_EQ(ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, edge, kSupport, 0.032f, &s.normals).size(), 1u);
+  EXPECT_EQ(ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, edge, {}, kSupport, 0.032f, &s.normals).size(), 1u);
   // Set apart otherwise (a depth jump, a crease): two materials are two objects.
-  EXPECT_EQ(ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, kSupport, 0.032f, &s.normals).size(), 2u);
+  EXPECT_EQ(ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kSupport, 0.032f, &s.normals).size(), 2u);
+}
+
+// Two slats of one blind hanging side by side on a 40x10 grid, 1 m away, 20-25 cm above the table
+// (neither stands), one white, every normal towards the camera: columns 0-19 are part 0, 20-39
+// part 1.
+ccvfh::segment::testing::HandMadeFrame twoSlats() {
+  constexpr int kCols = 40, kRows = 10;
+  auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 2);
+  for (int v = 0; v < kRows; ++v)
+    for (int u = 0; u < kCols; ++u) {
+      auto& p = s.cloud[v * kCols + u];
+      p.x = 0.005f * static_cast<float>(u);
+      p.y = -(0.25f - 0.005f * static_cast<float>(v));
+      p.z = 1.0f;
+      p.r = 230; p.g = 230; p.b = 225;
+      s.normals.normal.emplace_back(0.0f, 0.0f, -1.0f);
+      s.normals.valid_.push_back(1);
+      s.parts[u < kCols / 2 ? 0 : 1].push_back(v * kCols + u);
+    }
+  return s;
+}
+
+TEST(StandingParts, PartsThatOnlyTheirShapeSetApartAreOneWhenNeitherStandsNorHoldsTheOtherUp) {
+  const auto s = twoSlats();
+  // Step 4 cut them apart by shape alone (a pixel pair across the cut, columns 19 and 20).
+  const std::vector<std::pair<int, int>> edge{{5 * 40 + 19, 5 * 40 + 20}};
+  EXPECT_EQ(ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, edge, kSupport, 0.032f, &s.normals).size(), 1u);
+  // Set apart otherwise, two parts of one colour that do not stand stay apart.
+  EXPECT_EQ(ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kSupport, 0.032f, &s.normals).size(), 2u);
+}
+
+// On a 30x30 grid, 1 m away, one colour, every normal towards the camera: part 0 (rows 0-9,
+// columns 0-19) hangs 20-24.5 cm up, over part 1 (rows 10-29, columns 0-19; 19 cm down to the
+// table), and beside part 2 (rows 0-29, columns 20-29; 25 cm down to the table). Parts 1 and 2
+// stand and their tops differ by 6 cm: two objects. Part 0 touches part 1 along 20 pixels and part 2
+// along 10.
+ccvfh::segment::testing::HandMadeFrame aPieceBetweenTwoObjects() {
+  constexpr int kCols = 30, kRows = 30;
+  auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 3);
+  for (int v = 0; v < kRows; ++v)
+    for (int u = 0; u < kCols; ++u) {
+      auto& p = s.cloud[v * kCols + u];
+      const int part = u >= 20 ? 2 : v < 10 ? 0 : 1;
+      const float height = part == 2   ? 0.25f * static_cast<float>(kRows - 1 - v) / 29.0f
+                           : part == 0 ? 0.245f - 0.005f * static_cast<float>(v)
+                                       : 0.19f * static_cast<float>(kRows - 1 - v) / 19.0f;
+      p.x = 0.005f * static_cast<float>(u);
+      p.y = -height;
+      p.z = 1.0f;
+      p.r = 200; p.g = 60; p.b = 40;
+      s.normals.normal.emplace_back(0.0f, 0.0f, -1.0f);
+      s.normals.valid_.push_back(1);
+      s.parts[part].push_back(v * kCols + u);
+    }
+  return s;
+}
+
+TEST(StandingParts, AHangingPartIsJoinedOnlyToThePartItTouchesMost) {
+  const auto s = aPieceBetweenTwoObjects();
+  const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kSupport, 0.032f, &s.normals);
+  ASSERT_EQ(joined.size(), 2u);
+  EXPECT_EQ(joined[0].size() + joined[1].size(), 900u);
+  // Parts 0 and 1 are one (20 x 30 pixels), part 2 stays alone (10 x 30).
+  EXPECT_TRUE((joined[0].size() == 600u && joined[1].size() == 300u) ||
+              (joined[0].size() == 300u && joined[1].size() == 600u));
 }
 
 // One part seen from the front on a 30-column grid, rows from the top: `wall_rows` of a wall facing
