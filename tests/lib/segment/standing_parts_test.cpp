@@ -1,5 +1,7 @@
 #include "segment/standing_parts.hpp"
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include <gtest/gtest.h>
@@ -93,26 +95,36 @@ TEST(StandingParts, APartSeenUnderAnotherButBeyondItsOutlineStaysApart) {
   EXPECT_EQ(joined.size(), 2u);
 }
 
-// A bottle seen from the front on a 20x30 grid, 1 m away: rows 0-7 its cap, blue (part 0, 20-24
-// cm up: it does not stand), rows 8-29 its body, white (part 1, 0-19 cm up), every normal towards
-// the camera, so nothing of the body faces up under the cap.
-ccvfh::segment::testing::HandMadeFrame cappedBottle() {
-  constexpr int kCols = 20, kRows = 30;
-  auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 2);
-  for (int v = 0; v < kRows; ++v)
-    for (int u = 0; u < kCols; ++u) {
-      auto& p = s.cloud[v * kCols + u];
-      const bool cap = v < 8;
-      const float height = cap ? 0.24f - 0.005f * static_cast<float>(v) : 0.19f * static_cast<float>(kRows - 1 - v) / 21.0f;
+// A flat frame facing the camera, 1 m away, columns 5 mm apart, every normal towards the camera
+// (so nothing faces up): pixel (u, v) lies height(u, v) above the table, has colour(u, v) and
+// belongs to part(u, v).
+template <typename Height, typename Colour, typename Part>
+ccvfh::segment::testing::HandMadeFrame facingTheCamera(int cols, int rows, std::size_t parts, Height height,
+                                                       Colour colour, Part part) {
+  auto s = ccvfh::segment::testing::handMadeFrame(cols, rows, parts);
+  for (int v = 0; v < rows; ++v)
+    for (int u = 0; u < cols; ++u) {
+      auto& p = s.cloud[v * cols + u];
       p.x = 0.005f * static_cast<float>(u);
-      p.y = -height;
+      p.y = -height(u, v);
       p.z = 1.0f;
-      p.r = cap ? 40 : 230; p.g = cap ? 60 : 230; p.b = cap ? 200 : 225;
+      const std::array<std::uint8_t, 3> c = colour(u, v);
+      p.r = c[0]; p.g = c[1]; p.b = c[2];
       s.normals.normal.emplace_back(0.0f, 0.0f, -1.0f);
       s.normals.valid_.push_back(1);
-      s.parts[cap ? 0 : 1].push_back(v * kCols + u);
+      s.parts[part(u, v)].push_back(v * cols + u);
     }
   return s;
+}
+
+// A bottle seen from the front on a 20x30 grid: rows 0-7 its cap, blue (part 0, 20-24 cm up: it
+// does not stand), rows 8-29 its body, white (part 1, 0-19 cm up).
+ccvfh::segment::testing::HandMadeFrame cappedBottle() {
+  return facingTheCamera(
+      20, 30, 2,
+      [](int, int v) { return v < 8 ? 0.24f - 0.005f * static_cast<float>(v) : 0.19f * static_cast<float>(29 - v) / 21.0f; },
+      [](int, int v) { return v < 8 ? std::array<std::uint8_t, 3>{40, 60, 200} : std::array<std::uint8_t, 3>{230, 230, 225}; },
+      [](int, int v) { return v < 8 ? 0 : 1; });
 }
 
 TEST(StandingParts, APartOfAnotherColourHeldUpByNothingElseIsJoinedWhenOnlyItsColourEdgeSetItApart) {
@@ -124,24 +136,12 @@ TEST(StandingParts, APartOfAnotherColourHeldUpByNothingElseIsJoinedWhenOnlyItsCo
   EXPECT_EQ(ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kSupport, 0.032f, &s.normals).size(), 2u);
 }
 
-// Two slats of one blind hanging side by side on a 40x10 grid, 1 m away, 20-25 cm above the table
-// (neither stands), one white, every normal towards the camera: columns 0-19 are part 0, 20-39
-// part 1.
+// Two slats of one blind hanging side by side on a 40x10 grid, 20-25 cm above the table (neither
+// stands), white: columns 0-19 are part 0, 20-39 part 1.
 ccvfh::segment::testing::HandMadeFrame twoSlats() {
-  constexpr int kCols = 40, kRows = 10;
-  auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 2);
-  for (int v = 0; v < kRows; ++v)
-    for (int u = 0; u < kCols; ++u) {
-      auto& p = s.cloud[v * kCols + u];
-      p.x = 0.005f * static_cast<float>(u);
-      p.y = -(0.25f - 0.005f * static_cast<float>(v));
-      p.z = 1.0f;
-      p.r = 230; p.g = 230; p.b = 225;
-      s.normals.normal.emplace_back(0.0f, 0.0f, -1.0f);
-      s.normals.valid_.push_back(1);
-      s.parts[u < kCols / 2 ? 0 : 1].push_back(v * kCols + u);
-    }
-  return s;
+  return facingTheCamera(
+      40, 10, 2, [](int, int v) { return 0.25f - 0.005f * static_cast<float>(v); },
+      [](int, int) { return std::array<std::uint8_t, 3>{230, 230, 225}; }, [](int u, int) { return u < 20 ? 0 : 1; });
 }
 
 TEST(StandingParts, PartsThatOnlyTheirShapeSetApartAreOneWhenNeitherStandsNorHoldsTheOtherUp) {
@@ -153,30 +153,21 @@ TEST(StandingParts, PartsThatOnlyTheirShapeSetApartAreOneWhenNeitherStandsNorHol
   EXPECT_EQ(ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kSupport, 0.032f, &s.normals).size(), 2u);
 }
 
-// On a 30x30 grid, 1 m away, one colour, every normal towards the camera: part 0 (rows 0-9,
-// columns 0-19) hangs 20-24.5 cm up, over part 1 (rows 10-29, columns 0-19; 19 cm down to the
-// table), and beside part 2 (rows 0-29, columns 20-29; 25 cm down to the table). Parts 1 and 2
-// stand and their tops differ by 6 cm: two objects. Part 0 touches part 1 along 20 pixels and part 2
-// along 10.
+// On a 30x30 grid, one colour: part 0 (rows 0-9, columns 0-19) hangs 20-24.5 cm up, over part 1
+// (rows 10-29, columns 0-19; 19 cm down to the table), and beside part 2 (rows 0-29, columns
+// 20-29; 25 cm down to the table). Parts 1 and 2 stand and their tops differ by 6 cm: two objects.
+// Part 0 touches part 1 along 20 pixels and part 2 along 10.
 ccvfh::segment::testing::HandMadeFrame aPieceBetweenTwoObjects() {
-  constexpr int kCols = 30, kRows = 30;
-  auto s = ccvfh::segment::testing::handMadeFrame(kCols, kRows, 3);
-  for (int v = 0; v < kRows; ++v)
-    for (int u = 0; u < kCols; ++u) {
-      auto& p = s.cloud[v * kCols + u];
-      const int part = u >= 20 ? 2 : v < 10 ? 0 : 1;
-      const float height = part == 2   ? 0.25f * static_cast<float>(kRows - 1 - v) / 29.0f
-                           : part == 0 ? 0.245f - 0.005f * static_cast<float>(v)
-                                       : 0.19f * static_cast<float>(kRows - 1 - v) / 19.0f;
-      p.x = 0.005f * static_cast<float>(u);
-      p.y = -height;
-      p.z = 1.0f;
-      p.r = 200; p.g = 60; p.b = 40;
-      s.normals.normal.emplace_back(0.0f, 0.0f, -1.0f);
-      s.normals.valid_.push_back(1);
-      s.parts[part].push_back(v * kCols + u);
-    }
-  return s;
+  auto part = [](int u, int v) { return u >= 20 ? 2 : v < 10 ? 0 : 1; };
+  return facingTheCamera(
+      30, 30, 3,
+      [part](int u, int v) {
+        const float from_bottom = static_cast<float>(29 - v);
+        return part(u, v) == 2 ? 0.25f * from_bottom / 29.0f
+               : part(u, v) == 0 ? 0.245f - 0.005f * static_cast<float>(v)
+                                 : 0.19f * from_bottom / 19.0f;
+      },
+      [](int, int) { return std::array<std::uint8_t, 3>{200, 60, 40}; }, part);
 }
 
 TEST(StandingParts, AHangingPartIsJoinedOnlyToThePartItTouchesMost) {
