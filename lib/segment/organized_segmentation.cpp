@@ -65,7 +65,7 @@ Segmentation segmentOnSupport(const io::Cloud& cloud, const SegmentOptions& opt,
   std::vector<std::vector<int>> big;
   for (auto& p : parts)
     if (p.size() >= static_cast<std::size_t>(opt.min_cluster_size)) big.push_back(std::move(p));
-  big = partsOnSupport(cloud, std::move(big), outline, opt.cluster_tolerance, kStandingHeight);
+  big = partsOnSupport(cloud, std::move(big), outline, opt.cluster_tolerance, kStandingHeight, shape_edges);
   if (opt.merge_occluded) big = mergeOccludedParts(cloud, normals, std::move(big), lo);
   if (seg.support)
     big = splitStacks(cloud, normals, std::move(big), seg.support->coefficients,

@@ -163,19 +163,16 @@ bool SupportOutline::seenPast(const Eigen::Vector3f& p) const {
 }
 
 std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
-                                             const SupportOutline& outline, float tolerance, float standing_height) {
+                                             const SupportOutline& outline, float tolerance, float standing_height,
+                                             const std::vector<std::pair<int, int>>& shape_edges) {
   if (outline.hull.size() < 3) return parts;
-  std::vector<std::vector<int>> out;
-  for (auto& part : parts) {
-    if (reachesBelowSupport(cloud, part, outline.plane, tolerance, kBelowSteps) >= kBelowShare) continue;
+  auto onSupport = [&](const std::vector<int>& part) {
+    if (reachesBelowSupport(cloud, part, outline.plane, tolerance, kBelowSteps) >= kBelowShare) return false;
     // Every 4th point says as much as all of them.
     std::size_t inside = 0, tested = 0;
     for (std::size_t k = 0; k < part.size(); k += 4, ++tested)
       inside += outline.insideBy(cloud[part[k]].getVector3fMap()) >= -kSupportMargin;
-    if (inside * 10 >= tested) {
-      out.push_back(std::move(part));
-      continue;
-    }
+    if (inside * 10 >= tested) return true;
     // Beyond the outline but standing at the table's height, where the table is not seen: on the
     // table, hidden under and around it by other objects or cut off by the image border. What is
     // seen past the table (a sill or a shelf at its height behind it) is not on it.
@@ -184,9 +181,27 @@ std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector
     for (int i : part) height.emplace_back(heightAbove(outline.plane, cloud[i]), i);
     const std::size_t q = height.size() / 100;  // the lowest percentile, as a part "stands" in step 5
     std::nth_element(height.begin(), height.begin() + static_cast<std::ptrdiff_t>(q), height.end());
-    if (height[q].first < standing_height && !outline.seenPast(cloud[height[q].second].getVector3fMap()))
-      out.push_back(std::move(part));
+    return height[q].first < standing_height && !outline.seenPast(cloud[height[q].second].getVector3fMap());
+  };
+  std::vector<char> on(parts.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) on[k] = onSupport(parts[k]);
+  // Parts that only a shape cut set apart were one surface: a window sill and its end, blinds and
+  // the wall beside them. One that does not stand on the support takes the others with it.
+  if (!shape_edges.empty()) {
+    std::vector<int> owner(cloud.size(), -1);
+    for (std::size_t k = 0; k < parts.size(); ++k)
+      for (int i : parts[k]) owner[i] = static_cast<int>(k);
+    UnionFind group(parts.size());
+    for (const auto& [a, b] : shape_edges)
+      if (owner[a] >= 0 && owner[b] >= 0) group.unite(owner[a], owner[b]);
+    std::vector<char> off(parts.size(), 0);
+    for (std::size_t k = 0; k < parts.size(); ++k)
+      if (!on[k]) off[group.find(static_cast<int>(k))] = 1;
+    for (std::size_t k = 0; k < parts.size(); ++k) on[k] = on[k] && !off[group.find(static_cast<int>(k))];
   }
+  std::vector<std::vector<int>> out;
+  for (std::size_t k = 0; k < parts.size(); ++k)
+    if (on[k]) out.push_back(std::move(parts[k]));
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The support surface of the organised path: the plane(s) objects stand on, and which pixels are
 // left as candidates for objects once they are gone.
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -44,9 +45,12 @@ void clearPlaneBand(const io::Cloud& cloud, const SegmentOptions& opt, const Eig
 // Nor does a part that goes on below the support's plane in 2 % of its columns or more
 // (reachesBelowSupport): what is on a table ends at the table top, what stands behind it on the
 // floor (a wall, a shelf unit, a cupboard) is seen to go on down past the table's edge.
+// Nor do parts that only step 4's shape cut set apart (`shape_edges`, pixel pairs across it:
+// connectedParts) from a part that does not stand on the support: they were one surface.
 // `tolerance` is the links' (--cluster-tolerance; 6 sigma_z beyond).
 std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
-                                             const SupportOutline& outline, float tolerance, float standing_height);
+                                             const SupportOutline& outline, float tolerance, float standing_height,
+                                             const std::vector<std::pair<int, int>>& shape_edges = {});
 
 // The share of `part`'s image columns in which its surface, followed down the image from its lowest
 // pixel (each pixel within the link tolerance of the one above it and no nearer the camera, as

@@ -4,6 +4,7 @@
 // it is seen past the table (points placed by hand); the answers are known from the geometry.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 #include <limits>
 #include <vector>
@@ -131,6 +132,28 @@ SupportOutline rectangleOutline() {
   return o;
 }
 
+// `rows` rows of 20 points without depth.
+io::Cloud emptyRows(int rows) {
+  io::Cloud cloud;
+  cloud.width = 20;
+  cloud.height = static_cast<std::uint32_t>(rows);
+  cloud.resize(static_cast<std::size_t>(rows) * 20);
+  for (auto& p : cloud) p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
+  return cloud;
+}
+
+// Row r of a 20-column cloud over rectangleOutline's table: one part of 20 points rising from
+// `foot` to `foot` + 10 cm above the table at (x, z).
+std::vector<int> risingPart(io::Cloud& cloud, int r, float x, float z, float foot) {
+  std::vector<int> idx;
+  for (int k = 0; k < 20; ++k) {
+    auto& p = cloud[static_cast<std::size_t>(r) * 20 + k];
+    p.x = x, p.y = 0.5f - foot - 0.005f * k, p.z = z;
+    idx.push_back(r * 20 + k);
+  }
+  return idx;
+}
+
 TEST(SupportSurface, WhatIsSeenPastTheOutlineIsBehindIt) {
   const SupportOutline o = rectangleOutline();
   EXPECT_TRUE(o.seenPast(Eigen::Vector3f(0, 0.5f, 1.8f)));      // behind the far edge
@@ -141,27 +164,26 @@ TEST(SupportSurface, WhatIsSeenPastTheOutlineIsBehindIt) {
 
 TEST(SupportSurface, PartsOnSupportKeepsWhatStandsAtTheTablesHeightWhereTheTableIsNotSeen) {
   const SupportOutline o = rectangleOutline();
-  io::Cloud cloud;
-  cloud.width = 20;
-  cloud.height = 3;
-  cloud.resize(60);
-  for (auto& p : cloud) p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
-  // Row r holds one part of 20 points rising from `foot` to `foot` + 10 cm above the table at (x, z).
-  auto part = [&](int r, float x, float z, float foot) {
-    std::vector<int> idx;
-    for (int k = 0; k < 20; ++k) {
-      auto& p = cloud[static_cast<std::size_t>(r) * 20 + k];
-      p.x = x, p.y = 0.5f - foot - 0.005f * k, p.z = z;
-      idx.push_back(r * 20 + k);
-    }
-    return idx;
-  };
-  const auto beside = part(0, 0.6f, 1.2f, 0.01f);  // on the table where it is hidden from view
-  const auto behind = part(1, 0.0f, 1.8f, 0.01f);  // a sill at the table's height behind it
-  const auto above = part(2, 0.6f, 1.2f, 0.1f);    // beside it, and 10 cm up: on something else
+  io::Cloud cloud = emptyRows(3);
+  const auto beside = risingPart(cloud, 0, 0.6f, 1.2f, 0.01f);  // on the table where it is hidden from view
+  const auto behind = risingPart(cloud, 1, 0.0f, 1.8f, 0.01f);  // a sill at the table's height behind it
+  const auto above = risingPart(cloud, 2, 0.6f, 1.2f, 0.1f);    // beside it, and 10 cm up: on something else
   const auto kept = partsOnSupport(cloud, {beside, behind, above}, o, 0.02f, 0.032f);
   ASSERT_EQ(kept.size(), 1u);
   EXPECT_EQ(kept.front(), beside);
+}
+
+// A part that would stand on the table by itself (as `beside` above) but that only step 4's shape
+// cut set apart from one that does not (a sill's end, cut from the sill at a crease): one surface,
+// it goes with it.
+TEST(SupportSurface, PartsOnSupportDropsWhatOnlyAShapeCutSetApartFromAPartItDrops) {
+  const SupportOutline o = rectangleOutline();
+  io::Cloud cloud = emptyRows(2);
+  const auto end = risingPart(cloud, 0, 0.6f, 1.2f, 0.01f);  // on the table where it is hidden from view
+  const auto sill = risingPart(cloud, 1, 0.6f, 1.3f, 0.1f);  // beside the table, 10 cm up: on something else
+  EXPECT_EQ(partsOnSupport(cloud, {end, sill}, o, 0.02f, 0.032f).size(), 1u);
+  const std::vector<std::pair<int, int>> shape_cut{{end.back(), sill.back()}};
+  EXPECT_TRUE(partsOnSupport(cloud, {end, sill}, o, 0.02f, 0.032f, shape_cut).empty());
 }
 
 }  // namespace
