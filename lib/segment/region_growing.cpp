@@ -40,19 +40,26 @@ Pieces piecesOf(const io::Cloud& cloud, const std::vector<char>& keep, UnionFind
 // order of the links does not matter). Whether any was joined.
 bool joinSmallPieces(const io::Cloud& cloud, const Pieces& p, UnionFind& uf,
                      const std::vector<std::pair<int, int>>& links, std::size_t min_part, UnionFind& back) {
-  std::vector<Eigen::Vector2f> chroma(p.parts.size());
   std::vector<std::size_t> size(p.parts.size());
-  for (std::size_t k = 0; k < p.parts.size(); ++k) {
-    chroma[k] = meanChromaticity(cloud, p.parts[k]);
-    size[k] = p.parts[k].size();
-  }
-  std::vector<std::tuple<float, int, int>> pairs;  // (colour distance, part, part)
+  for (std::size_t k = 0; k < p.parts.size(); ++k) size[k] = p.parts[k].size();
+  // Only a link with a small piece on a side can join: pieces only grow as they join.
+  std::vector<std::pair<int, int>> candidates;
   for (const auto& [a, b] : links) {
     const int pa = p.slot[uf.find(a)], pb = p.slot[uf.find(b)];
-    if (pa != pb) pairs.emplace_back((chroma[pa] - chroma[pb]).norm(), std::min(pa, pb), std::max(pa, pb));
+    if (pa != pb && std::min(size[pa], size[pb]) < min_part) candidates.emplace_back(std::min(pa, pb), std::max(pa, pb));
   }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  std::vector<Eigen::Vector2f> chroma(p.parts.size());
+  std::vector<char> chroma_known(p.parts.size(), 0);
+  auto chromaOf = [&](int k) {
+    if (!chroma_known[k]) chroma[k] = meanChromaticity(cloud, p.parts[k]), chroma_known[k] = 1;
+    return chroma[k];
+  };
+  std::vector<std::tuple<float, int, int>> pairs;  // (colour distance, part, part)
+  pairs.reserve(candidates.size());
+  for (const auto& [pa, pb] : candidates) pairs.emplace_back((chromaOf(pa) - chromaOf(pb)).norm(), pa, pb);
   std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   bool joined = false;
   for (const auto& [d, pa, pb] : pairs) {
     const int ra = back.find(pa), rb = back.find(pb);

@@ -187,7 +187,8 @@ std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector
   for (std::size_t k = 0; k < parts.size(); ++k) on[k] = onSupport(parts[k]);
   // Parts that only a shape cut set apart were one surface: a window sill and its end, blinds and
   // the wall beside them. One that does not stand on the support takes the others with it.
-  if (!shape_edges.empty()) {
+  const bool some_off = std::find(on.begin(), on.end(), 0) != on.end();
+  if (some_off && !shape_edges.empty()) {
     std::vector<int> owner(cloud.size(), -1);
     for (std::size_t k = 0; k < parts.size(); ++k)
       for (int i : parts[k]) owner[i] = static_cast<int>(k);
