@@ -21,7 +21,7 @@ seed=${SEED:-1} count=${COUNT:-20} jobs=${JOBS:-$(nproc)}
 [[ $count =~ ^[1-9][0-9]*$ ]] || die "COUNT must be a number of scenes per group >= 1, not '$count'"
 [[ $seed =~ ^[0-9]+$ ]] || die "SEED must be a non-negative integer, not '$seed'"
 [[ $jobs =~ ^[1-9][0-9]*$ ]] || die "JOBS must be a number of threads >= 1, not '$jobs'"
-IFS=, read -r -a groups <<< "${CLUTTER_GROUPS:-stacked,touching,thin,heaps,background,cropped}"
+IFS=, read -r -a groups <<< "${CLUTTER_GROUPS:-stacked,touching,thin,heaps,background,cropped,hollow}"
 require_tools ccvfh-synth ccvfh-segment ccvfh-eval
 mkdir -p "$out"
 

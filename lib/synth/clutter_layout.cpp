@@ -44,6 +44,8 @@ struct Item {
   Vec3 size;
   bool round = false;
   bool flat_top = true;  // something can rest on it
+  double carry_z = -1;   // the height something on it rests at, above its base (-1: its top; a plate: its floor)
+  double foot = 0;       // round things: the radius of the disc it stands on (a plate: its floor's)
   std::vector<Vec3> palette;
 };
 
@@ -186,6 +188,90 @@ Item board(Rng& rng) {
   return it;
 }
 
+// A hollow shape of revolution: `profile_r` over `profile_z` (fractions of the height from the
+// base up), open at the top with walls `wall` thick and its inside floor `floor` above its base (a
+// foot ring: a real bowl's is 8-15 mm up, above a table's noise band), its inside one colour (the
+// body's or a light glaze).
+RevolveParams hollowParams(Rng& rng, std::vector<double> z, std::vector<double> r, double h, double wall,
+                           double floor, const Vec3& body) {
+  RevolveParams p;
+  for (double& v : z) v *= h;
+  p.profile_z = std::move(z);
+  p.profile_r = std::move(r);
+  p.body_hsv = body;
+  p.wall = wall;
+  p.floor = floor;
+  p.inside_hsv = uniform(rng, 0, 1) < 0.65 ? body : Vec3(uniform(rng, 0, 360), uniform(rng, 0, 0.06), uniform(rng, 0.8, 0.95));
+  p.specular = uniform(rng, 0.2, 0.5);
+  p.shininess = 40;
+  return p;
+}
+
+// A bowl: rim radius 5.5-9 cm, 4.5-8 cm high, its foot half to 0.6 of the rim, curving out.
+Item bowl(Rng& rng) {
+  const double R = uniform(rng, 0.055, 0.09), h = uniform(rng, 0.045, 0.08), r0 = uniform(rng, 0.45, 0.6) * R;
+  const Vec3 body = randomColour(rng);
+  std::vector<double> r;
+  for (double f : {0.0, 0.35, 0.7, 0.9, 1.0}) r.push_back(r0 + f * (R - r0));
+  RevolveParams p = hollowParams(rng, {0, 0.15, 0.4, 0.7, 1}, r, h, uniform(rng, 0.003, 0.005), uniform(rng, 0.008, 0.015), body);
+  p.seed = rng();
+  Item it = finish("bowl", std::make_shared<RevolveShape>(p), {2 * R, 2 * R, h},
+                   {{"body_hsv", hsvArray(body)}, {"inside_hsv", hsvArray(p.inside_hsv)}, {"wall_m", p.wall}, {"floor_m", p.floor}});
+  it.round = true;
+  it.flat_top = false;
+  it.foot = r0;
+  it.palette = {body};
+  return it;
+}
+
+// A mug: radius 3.5-4.5 cm, 8-11 cm high, a handle on its side; its footprint is the disc that
+// holds the handle.
+Item mug(Rng& rng) {
+  const double r = uniform(rng, 0.035, 0.045), h = uniform(rng, 0.08, 0.11);
+  const Vec3 body = randomColour(rng);
+  RevolveParams p = hollowParams(rng, {0, 0.03, 1}, {r - 0.002, r, r}, h, uniform(rng, 0.003, 0.004), uniform(rng, 0.006, 0.012), body);
+  p.handle = true;
+  p.handle_radius = uniform(rng, 0.022, 0.03);
+  p.handle_thickness = uniform(rng, 0.005, 0.007);
+  p.handle_z = uniform(rng, 0.45, 0.55) * h;
+  p.handle_hsv = body;
+  if (uniform(rng, 0, 1) < 0.4) {
+    ColourBand b;
+    b.z0 = uniform(rng, 0.2, 0.4) * h;
+    b.z1 = b.z0 + uniform(rng, 0.2, 0.4) * h;
+    b.az0 = uniform(rng, -3, 0);
+    b.az1 = b.az0 + uniform(rng, 1, 3);
+    b.hsv = randomColour(rng);
+    p.bands.push_back(b);
+  }
+  p.seed = rng();
+  const double reach = r + p.handle_radius + p.handle_thickness;
+  Item it = finish("mug", std::make_shared<RevolveShape>(p), {2 * reach, 2 * reach, h},
+                   {{"body_hsv", hsvArray(body)}, {"inside_hsv", hsvArray(p.inside_hsv)}, {"wall_m", p.wall}, {"floor_m", p.floor}});
+  it.round = true;
+  it.flat_top = false;
+  it.foot = r - 0.002;
+  it.palette = {body};
+  return it;
+}
+
+// A plate: rim radius 9-13 cm, 1.5-2.5 cm high, a flat floor of 0.6-0.75 of the rim 6-11 mm up; a
+// bowl or a mug can stand on its floor.
+Item plate(Rng& rng) {
+  const double R = uniform(rng, 0.09, 0.13), h = uniform(rng, 0.015, 0.025), r0 = uniform(rng, 0.6, 0.75) * R;
+  const Vec3 body = randomColour(rng);
+  const double wall = uniform(rng, 0.003, 0.004), floor = uniform(rng, 0.006, 0.011);
+  RevolveParams p = hollowParams(rng, {0, 0.3, 1}, {r0, r0 + 0.2 * (R - r0), R}, h, wall, floor, body);
+  p.seed = rng();
+  Item it = finish("plate", std::make_shared<RevolveShape>(p), {2 * R, 2 * R, h},
+                   {{"body_hsv", hsvArray(body)}, {"inside_hsv", hsvArray(p.inside_hsv)}, {"wall_m", p.wall}, {"floor_m", p.floor}});
+  it.round = true;
+  it.carry_z = floor;
+  it.foot = r0 - wall;
+  it.palette = {body};
+  return it;
+}
+
 // --- Placement ----------------------------------------------------------------------------------
 
 // An oriented rectangle on the table (world x, y): what an object covers seen from above.
@@ -279,6 +365,22 @@ class Builder {
       const double ox = uniform(rng_, -hx, hx), oy = uniform(rng_, -hy, hy);
       const Eigen::Vector2d off(std::cos(cf.yaw) * ox - std::sin(cf.yaw) * oy, std::sin(cf.yaw) * ox + std::cos(cf.yaw) * oy);
       const Vec3 pos(cf.c.x() + off.x(), cf.c.y() + off.y(), z);
+      const Footprint f = footprint(it, pos, yaw);
+      if (onTable(f, 0.0) && clear(f, z, z + it.size.z(), gap, carrier))
+        return add(it, pos, yaw, L.placed[static_cast<std::size_t>(carrier)].id);
+    }
+    return -1;
+  }
+
+  // Standing on the floor of the round, hollow `carrier` (a plate), its foot wholly on the floor.
+  int placeOnFloor(const Item& it, int carrier, double gap) {
+    const Item& c = items_[static_cast<std::size_t>(carrier)];
+    const Footprint& cf = feet_[static_cast<std::size_t>(carrier)];
+    const double z = base_[static_cast<std::size_t>(carrier)] + c.carry_z, room = c.foot - it.foot;
+    for (int attempt = 0; attempt < 30 && room >= 0; ++attempt) {
+      const double rad = room * std::sqrt(uniform(rng_, 0, 1)), ang = uniform(rng_, 0, 2 * kPi);
+      const Vec3 pos(cf.c.x() + rad * std::cos(ang), cf.c.y() + rad * std::sin(ang), z);
+      const double yaw = uniform(rng_, -kPi, kPi);
       const Footprint f = footprint(it, pos, yaw);
       if (onTable(f, 0.0) && clear(f, z, z + it.size.z(), gap, carrier))
         return add(it, pos, yaw, L.placed[static_cast<std::size_t>(carrier)].id);
@@ -437,6 +539,25 @@ void heaps(Builder& b, Rng& rng) {
   drawCamera(rng, b.L, c + Vec3(0, 0, 0.05), {0.75, 1.15}, {30, 60}, 55);
 }
 
+// Hollow things: 1-2 bowls, up to 2 mugs, half the scenes a plate with a bowl or a mug on its
+// floor, and 1-3 ordinary objects; half the bowls and mugs against something placed before them.
+// The camera from 25-70 degrees, so that some look into them and some at their side.
+void hollow(Builder& b, Rng& rng) {
+  const Vec3 c = centreTarget(rng);
+  if (uniform(rng, 0, 1) < 0.5) {
+    const int pi = b.placeFree(plate(rng), c, 0.2, 0.03);
+    if (pi >= 0) b.placeOnFloor(uniform(rng, 0, 1) < 0.6 ? bowl(rng) : mug(rng), pi, 0.01);
+  }
+  for (int n = uniformInt(rng, 1, 3); n > 0; --n) b.placeFree(randomObject(rng), c, 0.24, 0.02);
+  const int bowls = uniformInt(rng, 1, 2), mugs = uniformInt(rng, 0, 2);
+  for (int n = 0; n < bowls + mugs; ++n) {
+    const Item it = n < bowls ? bowl(rng) : mug(rng);
+    if (b.count() == 0 || uniform(rng, 0, 1) >= 0.5 || b.placeTouching(it, uniformInt(rng, 0, b.count() - 1), 0.01) < 0)
+      b.placeFree(it, c, 0.24, 0.02);
+  }
+  drawCamera(rng, b.L, c + Vec3(0, 0, 0.04), {0.7, 1.15}, {25, 70}, 55);
+}
+
 // The structures behind the table: what a segmentation must leave out. Label 2 + kind.
 enum Backdrop { kWall = 0, kSill = 1, kShelves = 2, kBlinds = 3 };
 
@@ -559,7 +680,9 @@ void cropped(Builder& b, Rng& rng) {
 
 }  // namespace
 
-std::vector<std::string> clutterGroups() { return {"stacked", "touching", "thin", "heaps", "background", "cropped"}; }
+std::vector<std::string> clutterGroups() {
+  return {"stacked", "touching", "thin", "heaps", "background", "cropped", "hollow"};
+}
 
 SceneLayout drawClutterLayout(const std::string& group, Rng& rng) {
   Builder b(rng);
@@ -570,6 +693,7 @@ SceneLayout drawClutterLayout(const std::string& group, Rng& rng) {
   else if (group == "heaps") heaps(b, rng);
   else if (group == "background") background(b, rng);
   else if (group == "cropped") cropped(b, rng);
+  else if (group == "hollow") hollow(b, rng);
   else throw std::invalid_argument("drawClutterLayout: unknown group " + group);
   b.L.class_objects = static_cast<int>(b.L.placed.size());
   return std::move(b.L);

@@ -337,6 +337,12 @@ double RevolveShape::distance(const Vec3& p) const {
   const double rho = std::hypot(p.x(), p.y());
   const double side = (rho - radiusAt(p.z())) / std::sqrt(1 + slope_ * slope_);
   double d = std::max(side, std::max(-p.z(), p.z() - height_));
+  if (p_.wall > 0) {
+    // The cavity, the same profile less the wall, from the floor up and open above the rim, taken
+    // out of the solid (max(d, -cavity): a lower bound of the distance when both are).
+    const double cavity = std::max((rho - (radiusAt(p.z()) - p_.wall)) / std::sqrt(1 + slope_ * slope_), p_.floor - p.z());
+    d = std::max(d, -cavity);
+  }
   if (p_.handle) {
     const double qx = std::hypot(p.x() - handle_centre_x_, p.z() - p_.handle_z) - p_.handle_radius;
     d = std::min(d, std::hypot(qx, p.y()) - p_.handle_thickness);
@@ -348,7 +354,7 @@ bool RevolveShape::intersect(const Vec3& o, const Vec3& d, double& t, Vec3& n) c
   double t0, t1;
   if (!raySphere(o, d, boundingCentre(), bound_radius_, t0, t1)) return false;
   double s = std::max(t0, 0.0);
-  for (int it = 0; it < 300 && s <= t1; ++it) {
+  for (int it = 0; it < (p_.wall > 0 ? 1000 : 300) && s <= t1; ++it) {
     const double dist = distance(o + s * d);
     if (dist < 2e-5) {
       t = s;
@@ -372,9 +378,15 @@ SurfacePoint RevolveShape::surface(const Vec3& p, const Vec3& n) const {
   Vec3 hsv = p_.body_hsv;
   const double rho = std::hypot(p.x(), p.y());
   const bool on_handle = p_.handle && rho > radiusAt(p.z()) + 1e-3;
+  // A hollow shape's inside: nearer the cavity's wall (or floor) than the outer wall (or base).
+  const bool inside = p_.wall > 0 && p.z() < height_ - 1e-4 &&
+                      std::abs(std::max(rho - (radiusAt(p.z()) - p_.wall), p_.floor - p.z())) <
+                          std::abs(std::max(rho - radiusAt(p.z()), -p.z()));
   if (on_handle) {
     hsv = p_.handle_hsv;
-  } else if (p.z() > height_ - 1e-4 && n.z() > 0.9) {
+  } else if (inside) {
+    hsv = p_.inside_hsv;
+  } else if (p_.wall == 0 && p.z() > height_ - 1e-4 && n.z() > 0.9) {
     hsv = p_.top_hsv;
   } else {
     const double az = std::atan2(p.y(), p.x());

@@ -123,6 +123,11 @@ struct RevolveParams {
   Vec3 body_hsv{120, 0.6, 0.5};
   std::vector<ColourBand> bands;           // first match wins
   Vec3 top_hsv{0, 0, 0.2};                 // the top disc (cup: its dark inside)
+  // Hollow (> 0: a bowl, a mug, a plate): open at the top, its wall this thick (m) and its inside
+  // floor `floor` above its base (a foot ring and the floor), its inside `inside_hsv`. 0: a solid
+  // closed by the top disc.
+  double wall = 0, floor = 0;
+  Vec3 inside_hsv{0, 0, 0.9};
   bool handle = false;                     // torus in the x-z plane on the +x side
   double handle_radius = 0.03, handle_thickness = 0.006, handle_z = 0.05;
   Vec3 handle_hsv{0, 0, 0.9};

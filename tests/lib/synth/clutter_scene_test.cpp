@@ -27,6 +27,13 @@ SceneResult clutterScene(const std::string& group, int index, std::uint64_t seed
   return renderScene(o, index);
 }
 
+// A scene's objects by their k (scene_NNN.json).
+std::map<int, nlohmann::json> objectsByK(const SceneResult& r) {
+  std::map<int, nlohmann::json> by_k;
+  for (const auto& ob : r.description["objects"]) by_k[ob["k"].get<int>()] = ob;
+  return by_k;
+}
+
 std::map<std::uint32_t, std::size_t> labelCounts(const SceneResult& r) {
   std::map<std::uint32_t, std::size_t> n;
   for (const auto& l : r.labels) ++n[l.label];
@@ -48,7 +55,7 @@ Foot footOf(const nlohmann::json& ob) {
   f.half = {0.5 * ob["dimensions"][0].get<double>(), 0.5 * ob["dimensions"][1].get<double>()};
   f.yaw = ob["pose"]["yaw_deg"].get<double>() * M_PI / 180;
   const std::string kind = ob["instance"];
-  f.round = kind == "cylinder" || kind == "ball";
+  f.round = kind == "cylinder" || kind == "ball" || kind == "bowl" || kind == "mug" || kind == "plate";
   f.base = p[2].get<double>();
   f.top = f.base + ob["dimensions"][2].get<double>();
   return f;
@@ -114,8 +121,7 @@ TEST(ClutterScenes, EveryGroupLabelsItsObjectsInTheMosdConvention) {
 TEST(ClutterScenes, StackedObjectsRestOnAnotherObject) {
   for (int index = 0; index < 3; ++index) {
     const SceneResult r = clutterScene("stacked", index);
-    std::map<int, nlohmann::json> by_k;
-    for (const auto& ob : r.description["objects"]) by_k[ob["k"].get<int>()] = ob;
+    const std::map<int, nlohmann::json> by_k = objectsByK(r);
     int stacked = 0;
     for (const auto& [k, ob] : by_k) {
       const int on = ob["rests_on"];
@@ -125,7 +131,7 @@ TEST(ClutterScenes, StackedObjectsRestOnAnotherObject) {
         continue;
       }
       ASSERT_TRUE(by_k.count(on)) << on;
-      const Foot carrier = footOf(by_k[on]);
+      const Foot carrier = footOf(by_k.at(on));
       EXPECT_NEAR(f.base, carrier.top, 1e-9) << "its bottom lies on its carrier's top";
       // Its whole footprint lies on the carrier's top.
       EXPECT_LE(distanceTo(carrier, f.c), -std::min(f.half.x(), f.half.y()) + 1e-9);
@@ -240,6 +246,45 @@ TEST(ClutterScenes, CroppedScenesCutObjectsAtTheImageBorder) {
     EXPECT_GE(cut.size(), 1u) << "scene " << index << ": no object touches the image border";
     EXPECT_GE(none, 640u * 480u * 3 / 100) << "scene " << index << ": the table's edge is not in view";
   }
+}
+
+TEST(ClutterScenes, HollowThingsAreOpenAndStandOnAPlatesFloor) {
+  int looked_into = 0, on_plates = 0;
+  for (int index = 0; index < 4; ++index) {
+    const SceneResult r = clutterScene("hollow", index);
+    const std::map<int, nlohmann::json> by_k = objectsByK(r);
+    int hollow = 0;
+    for (const auto& [k, ob] : by_k) {
+      const std::string kind = ob["instance"];
+      if (kind != "bowl" && kind != "mug" && kind != "plate") continue;
+      ++hollow;
+      const auto& m = ob["model"];
+      // Its pixels in its own frame: those within 0.4 of the rim's radius (a bowl's foot is 0.45 of
+      // it or more, a plate's floor 0.6) and below the rim are its inside, seen through the open top.
+      Eigen::Matrix4d T;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) T(i, j) = ob["pose"]["object_to_camera"][i][j].get<double>();
+      const Eigen::Matrix4d inv = T.inverse();
+      const double rim = 0.5 * m["size_m"][1].get<double>(), h = m["size_m"][2].get<double>();
+      const double floor = m["floor_m"];
+      int inside = 0;
+      for (std::size_t i = 0; i < r.cloud.size(); ++i) {
+        if (r.labels[i].label != ob["label"].get<std::uint32_t>()) continue;
+        const Eigen::Vector4d q = inv * Eigen::Vector4d(r.cloud[i].x, r.cloud[i].y, r.cloud[i].z, 1);
+        inside += std::hypot(q.x(), q.y()) < 0.4 * rim && q.z() > floor - 0.004 && q.z() < h - 0.004;
+      }
+      looked_into += kind != "mug" && inside >= 100;
+      const int on = ob["rests_on"];
+      if (on == 0) continue;
+      ASSERT_EQ(by_k.at(on)["instance"], "plate") << "scene " << index;
+      const Foot f = footOf(ob), plate = footOf(by_k.at(on));
+      EXPECT_NEAR(f.base, plate.base + by_k.at(on)["model"]["floor_m"].get<double>(), 1e-9) << "on the plate's floor";
+      ++on_plates;
+    }
+    EXPECT_GE(hollow, 1) << "scene " << index;
+  }
+  EXPECT_GE(looked_into, 2) << "bowls and plates are seen into";
+  EXPECT_GE(on_plates, 1);
 }
 
 TEST(ClutterScenes, DeterministicBySeedWhateverTheJobs) {

@@ -28,19 +28,19 @@ TEST(SegmentStudy, ScoresEveryMethodOnEveryClutterGroup) {
   const fs::path out = dir / "study";
   ASSERT_EQ(runStudy(dir, "COUNT=1 SEED=3", out, "log"), 0) << test::readText(dir / "log");
   EXPECT_EQ(test::readText(out / "groups.txt"),
-            "stacked 0 0\ntouching 1 1\nthin 2 2\nheaps 3 3\nbackground 4 4\ncropped 5 5\n");
+            "stacked 0 0\ntouching 1 1\nthin 2 2\nheaps 3 3\nbackground 4 4\ncropped 5 5\nhollow 6 6\n");
   const std::string study = test::readText(out / "study.md");
   const bool open3d = study.find("Open3D: skipped") == std::string::npos;
   for (const char* m : {"ours", "tutorial", "open3d"}) {
     if (std::string(m) == "open3d" && !open3d) continue;
     const auto j = nlohmann::json::parse(test::readText(out / (std::string(m) + ".metrics.json")));
-    ASSERT_EQ(j["groups"].size(), 6u) << m;
+    ASSERT_EQ(j["groups"].size(), 7u) << m;
     for (const auto& g : j["groups"]) {
       EXPECT_EQ(g["scenes"], 1) << m << " " << g["name"];
       EXPECT_GE(g["objects"].get<int>(), 2) << m << " " << g["name"];
     }
   }
-  for (const char* g : {"## stacked", "## touching", "## thin", "## heaps", "## background", "## cropped",
+  for (const char* g : {"## stacked", "## touching", "## thin", "## heaps", "## background", "## cropped", "## hollow",
                         "| ccvfh-segment (organized) |", "| PCL tutorial (ransac-euclidean) |", "ours - better baseline"})
     EXPECT_NE(study.find(g), std::string::npos) << g << "\n" << study;
   EXPECT_EQ(study.find("| Open3D segment_plane + cluster_dbscan |") != std::string::npos, open3d) << study;
