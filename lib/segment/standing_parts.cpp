@@ -45,6 +45,49 @@ float coveredFromAbove(const io::Cloud& cloud, const Eigen::Vector3f& up, const 
   return static_cast<float>(countCovered(points, convexHull(flat(upper)))) / static_cast<float>(points.size());
 }
 
+// How far `other` surrounds `part` in the image: the share of the rows that cross `part` and find
+// `other` beyond both of its ends there, and the same of the columns; the lesser of the two. Beyond
+// an end `other` is looked for within kEnclosureReach pixels, over pixels of any other part or of
+// none: the up-facing crease between a container's floor and its wall leaves strips of pixels cut
+// from both, up to two normal windows wide.
+constexpr int kEnclosureReach = 8;
+float enclosedBy(const std::vector<int>& owner, int w, int h, const std::vector<int>& part, int other) {
+  int u0 = w, u1 = -1, v0 = h, v1 = -1;
+  for (int i : part) {
+    u0 = std::min(u0, i % w); u1 = std::max(u1, i % w);
+    v0 = std::min(v0, i / w); v1 = std::max(v1, i / w);
+  }
+  // Per row (column) of the part's box, its first and last pixel there.
+  std::vector<std::pair<int, int>> rows(v1 - v0 + 1, {w, -1}), cols(u1 - u0 + 1, {h, -1});
+  for (int i : part) {
+    const int u = i % w, v = i / w;
+    auto& r = rows[v - v0];
+    r = {std::min(r.first, u), std::max(r.second, u)};
+    auto& c = cols[u - u0];
+    c = {std::min(c.first, v), std::max(c.second, v)};
+  }
+  auto finds = [&](int u, int v, int du, int dv) {
+    for (int d = 1; d <= kEnclosureReach; ++d) {
+      const int x = u + d * du, y = v + d * dv;
+      if (x < 0 || y < 0 || x >= w || y >= h) return false;
+      if (owner[y * w + x] == other) return true;
+    }
+    return false;
+  };
+  int r_all = 0, r_in = 0, c_all = 0, c_in = 0;
+  for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
+    if (rows[k].second < 0) continue;
+    ++r_all;
+    r_in += finds(rows[k].first, v0 + k, -1, 0) && finds(rows[k].second, v0 + k, 1, 0);
+  }
+  for (int k = 0; k < static_cast<int>(cols.size()); ++k) {
+    if (cols[k].second < 0) continue;
+    ++c_all;
+    c_in += finds(u0 + k, cols[k].first, 0, -1) && finds(u0 + k, cols[k].second, 0, 1);
+  }
+  return std::min(static_cast<float>(r_in) / static_cast<float>(r_all), static_cast<float>(c_in) / static_cast<float>(c_all));
+}
+
 }  // namespace
 
 std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
@@ -176,6 +219,19 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
              coveredFromAbove(cloud, n, parts[upper], parts[lower]) >= kOverhangCover;
     };
     if (overhangs_onto(pair.first, pair.second) || overhangs_onto(pair.second, pair.first)) {
+      uf.unite(pair.first, pair.second);
+      continue;
+    }
+    // An open container's floor seen through its top: step 4 cuts it from the wall at their
+    // up-facing crease. It ends lower than the wall (by the same-rim rule's 1 cm), the wall
+    // surrounds it in the image (on most of its rows and of its columns), and it lies under the
+    // wall's outline seen from above. Something in front of a wall or a blind lies under their
+    // outline too, but they do not surround it: the table shows below it.
+    auto floor_of = [&](int inner, int outer) {
+      return top[inner] < top[outer] - 0.01f && enclosedBy(owner, w, h, parts[inner], outer) >= 0.5f &&
+             coveredFromAbove(cloud, n, parts[outer], parts[inner]) >= kOverhangCover;
+    };
+    if (floor_of(pair.first, pair.second) || floor_of(pair.second, pair.first)) {
       uf.unite(pair.first, pair.second);
       continue;
     }

@@ -3,6 +3,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -92,6 +94,49 @@ TEST(StandingParts, APartSeenUnderAnotherButBeyondItsOutlineStaysApart) {
   // an object seen below another that leans over it, not a wall hidden by its own rim.
   const auto s = flaredBowl(1.15f);
   const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kSupport, 0.032f);
+  EXPECT_EQ(joined.size(), 2u);
+}
+
+// A bowl seen from straight above (the camera 1 m over the table) on a 31x31 grid: part 0 its wall,
+// every pixel 7-12 pixels from (15, 15), from 2 cm up at its foot to the rim 7 cm up; part 1 its
+// floor, 1.2 cm up, the pixels within 4.5 of (15, 13) less the wall's. One green, both stand, and
+// the floor ends 6 cm lower. `whole_wall` false keeps only the wall behind the floor (rows up to
+// 15): a wall or a blind behind a lower object, which it does not surround.
+const Eigen::Vector4f kTableBelow(0, 0, -1, 1);  // height = 1 - z
+ccvfh::segment::testing::HandMadeFrame bowlFromAbove(bool whole_wall) {
+  constexpr int kSide = 31;
+  auto s = ccvfh::segment::testing::handMadeFrame(kSide, kSide, 2);
+  for (int v = 0; v < kSide; ++v)
+    for (int u = 0; u < kSide; ++u) {
+      const float r = std::hypot(static_cast<float>(u - 15), static_cast<float>(v - 15));
+      const bool wall = r >= 7 && r <= 12 && (whole_wall || v <= 15);
+      const bool floor = !wall && std::hypot(static_cast<float>(u - 15), static_cast<float>(v - 13)) <= 4.5f;
+      auto& p = s.cloud[v * kSide + u];
+      p.r = 170; p.g = 220; p.b = 190;
+      if (!wall && !floor) {
+        p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
+        continue;
+      }
+      const float height = wall ? 0.07f - 0.05f * (r - 7) / 5 : 0.012f;
+      p.x = 0.005f * static_cast<float>(u - 15);
+      p.y = 0.005f * static_cast<float>(v - 15);
+      p.z = 1.0f - height;
+      s.parts[wall ? 0 : 1].push_back(v * kSide + u);
+    }
+  return s;
+}
+
+TEST(StandingParts, AnOpenContainersFloorSurroundedByItsWallIsPartOfIt) {
+  const auto s = bowlFromAbove(true);
+  const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kTableBelow, 0.032f);
+  ASSERT_EQ(joined.size(), 1u);
+  EXPECT_EQ(joined[0].size(), s.parts[0].size() + s.parts[1].size());
+}
+
+TEST(StandingParts, ALowerPartUnderAnothersOutlineThatDoesNotSurroundItStaysApart) {
+  // Washington table_1: the cereal box under the outline of the window's blinds and sill behind it.
+  const auto s = bowlFromAbove(false);
+  const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kTableBelow, 0.032f);
   EXPECT_EQ(joined.size(), 2u);
 }
 
