@@ -1,6 +1,7 @@
 #include "segment/standing_parts.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -45,13 +46,14 @@ float coveredFromAbove(const io::Cloud& cloud, const Eigen::Vector3f& up, const 
   return static_cast<float>(countCovered(points, convexHull(flat(upper)))) / static_cast<float>(points.size());
 }
 
-// How far `other` surrounds `part` in the image: the share of the rows that cross `part` and find
-// `other` beyond both of its ends there, and the same of the columns; the lesser of the two. Beyond
-// an end `other` is looked for within kEnclosureReach pixels, over pixels of any other part or of
-// none: the up-facing crease between a container's floor and its wall leaves strips of pixels cut
-// from both, up to two normal windows wide.
+// What surrounds `part` in the image most: of the parts `owner` names, the one found beyond both
+// ends of the most rows that cross `part`, and of the most columns, within kEnclosureReach pixels
+// over pixels of any other part or of none (the up-facing crease between a container's floor and
+// its wall leaves strips of pixels cut from both, up to two normal windows wide). Returns that
+// part and the lesser of its shares of the rows and of the columns; (-1, 0) when none.
 constexpr int kEnclosureReach = 8;
-float enclosedBy(const std::vector<int>& owner, int w, int h, const std::vector<int>& part, int other) {
+std::pair<int, float> surroundingPart(const std::vector<int>& owner, int w, int h, const std::vector<int>& part,
+                                      int self) {
   int u0 = w, u1 = -1, v0 = h, v1 = -1;
   for (int i : part) {
     u0 = std::min(u0, i % w); u1 = std::max(u1, i % w);
@@ -66,26 +68,100 @@ float enclosedBy(const std::vector<int>& owner, int w, int h, const std::vector<
     auto& c = cols[u - u0];
     c = {std::min(c.first, v), std::max(c.second, v)};
   }
-  auto finds = [&](int u, int v, int du, int dv) {
+  // The parts met beyond an end (at most one per pixel walked).
+  struct Met {
+    std::array<int, kEnclosureReach> part;
+    int n = 0;
+  };
+  auto met = [&](int u, int v, int du, int dv) {
+    Met m;
     for (int d = 1; d <= kEnclosureReach; ++d) {
       const int x = u + d * du, y = v + d * dv;
-      if (x < 0 || y < 0 || x >= w || y >= h) return false;
-      if (owner[y * w + x] == other) return true;
+      if (x < 0 || y < 0 || x >= w || y >= h) break;
+      const int o = owner[y * w + x];
+      if (o >= 0 && o != self && std::find(m.part.begin(), m.part.begin() + m.n, o) == m.part.begin() + m.n)
+        m.part[m.n++] = o;
     }
-    return false;
+    return m;
   };
-  int r_all = 0, r_in = 0, c_all = 0, c_in = 0;
+  // Parts met beyond both ends of a line, counted per part (few parts: a flat list).
+  using Counts = std::vector<std::pair<int, int>>;
+  auto count = [&](const Met& a, const Met& b, Counts& n) {
+    for (int i = 0; i < a.n; ++i) {
+      if (std::find(b.part.begin(), b.part.begin() + b.n, a.part[i]) == b.part.begin() + b.n) continue;
+      auto it = std::find_if(n.begin(), n.end(), [&](const auto& e) { return e.first == a.part[i]; });
+      if (it == n.end()) n.emplace_back(a.part[i], 1);
+      else ++it->second;
+    }
+  };
+  Counts by_rows, by_cols;
+  int n_rows = 0, n_cols = 0;
   for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
     if (rows[k].second < 0) continue;
-    ++r_all;
-    r_in += finds(rows[k].first, v0 + k, -1, 0) && finds(rows[k].second, v0 + k, 1, 0);
+    ++n_rows;
+    count(met(rows[k].first, v0 + k, -1, 0), met(rows[k].second, v0 + k, 1, 0), by_rows);
   }
   for (int k = 0; k < static_cast<int>(cols.size()); ++k) {
     if (cols[k].second < 0) continue;
-    ++c_all;
-    c_in += finds(u0 + k, cols[k].first, 0, -1) && finds(u0 + k, cols[k].second, 0, 1);
+    ++n_cols;
+    count(met(u0 + k, cols[k].first, 0, -1), met(u0 + k, cols[k].second, 0, 1), by_cols);
   }
-  return std::min(static_cast<float>(r_in) / static_cast<float>(r_all), static_cast<float>(c_in) / static_cast<float>(c_all));
+  std::pair<int, float> best{-1, 0.0f};
+  std::sort(by_rows.begin(), by_rows.end());  // ties: the first part
+  for (const auto& [o, r] : by_rows) {
+    const auto c = std::find_if(by_cols.begin(), by_cols.end(), [&](const auto& e) { return e.first == o; });
+    if (c == by_cols.end()) continue;
+    const float share = std::min(static_cast<float>(r) / static_cast<float>(n_rows),
+                                 static_cast<float>(c->second) / static_cast<float>(n_cols));
+    if (share > best.second) best = {o, share};
+  }
+  return best;
+}
+
+// (d) An open container's floor seen through its top: step 4 cuts it from the wall at their
+// up-facing crease, and it is of any colour (lit from above, a glossy floor's highlight moves its
+// chromaticity 0.07-0.19 from the wall's in the synthetic hollow scenes). After the rules above
+// (a bowl's wall often comes in two parts, before and behind the floor, that they join), a
+// standing object is part of the standing object that surrounds it most in the image
+// (surroundingPart: on half or more of its rows and of its columns) when it ends lower (by the
+// same-rim rule's 1 cm) and that object's outline seen from above covers it (the overhang rule's
+// 60 %). Something in front of a wall or a blind lies under their outline too, but they do not
+// surround it: the table shows below it.
+void joinContainerFloors(const io::Cloud& cloud, const std::vector<std::vector<int>>& parts,
+                         const std::vector<int>& owner, const std::vector<char>& standing,
+                         const std::vector<float>& top, const Eigen::Vector3f& up, UnionFind& uf) {
+  const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
+  // The objects so far, by root part: their parts, top and whether one of their parts stands.
+  std::vector<std::vector<int>> members(parts.size());
+  std::vector<float> g_top(parts.size(), -1e9f);
+  std::vector<char> g_standing(parts.size(), 0);
+  std::vector<int> g_owner = owner;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const int r = uf.find(static_cast<int>(k));
+    members[r].push_back(static_cast<int>(k));
+    g_top[r] = std::max(g_top[r], top[k]);
+    g_standing[r] |= standing[k];
+    if (r != static_cast<int>(k))
+      for (int i : parts[k]) g_owner[i] = r;
+  }
+  // An object's pixels: its one part's, or its parts' gathered once.
+  std::map<int, std::vector<int>> gathered;
+  auto pixelsOf = [&](int r) -> const std::vector<int>& {
+    if (members[r].size() == 1) return parts[members[r].front()];
+    auto it = gathered.find(r);
+    if (it != gathered.end()) return it->second;
+    std::vector<int> p;
+    for (int k : members[r]) p.insert(p.end(), parts[k].begin(), parts[k].end());
+    return gathered.emplace(r, std::move(p)).first->second;
+  };
+  std::vector<std::pair<int, int>> joins;
+  for (int r = 0; r < static_cast<int>(parts.size()); ++r) {
+    if (members[r].empty() || !g_standing[r]) continue;
+    const auto [outer, share] = surroundingPart(g_owner, w, h, pixelsOf(r), r);
+    if (outer < 0 || share < 0.5f || !g_standing[outer] || g_top[r] >= g_top[outer] - 0.01f) continue;
+    if (coveredFromAbove(cloud, up, pixelsOf(outer), pixelsOf(r)) >= kOverhangCover) joins.emplace_back(r, outer);
+  }
+  for (const auto& [a, b] : joins) uf.unite(a, b);
 }
 
 }  // namespace
@@ -222,19 +298,6 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
       uf.unite(pair.first, pair.second);
       continue;
     }
-    // An open container's floor seen through its top: step 4 cuts it from the wall at their
-    // up-facing crease. It ends lower than the wall (by the same-rim rule's 1 cm), the wall
-    // surrounds it in the image (on most of its rows and of its columns), and it lies under the
-    // wall's outline seen from above. Something in front of a wall or a blind lies under their
-    // outline too, but they do not surround it: the table shows below it.
-    auto floor_of = [&](int inner, int outer) {
-      return top[inner] < top[outer] - 0.01f && enclosedBy(owner, w, h, parts[inner], outer) >= 0.5f &&
-             coveredFromAbove(cloud, n, parts[outer], parts[inner]) >= kOverhangCover;
-    };
-    if (floor_of(pair.first, pair.second) || floor_of(pair.second, pair.first)) {
-      uf.unite(pair.first, pair.second);
-      continue;
-    }
     // An open container's inside and outside end at the same rim (see the header for the caveat).
     if (std::abs(top[pair.first] - top[pair.second]) < 0.01f && count >= 20) uf.unite(pair.first, pair.second);
   }
@@ -247,6 +310,7 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
     if (it == held_by.end() || count > it->second.first) held_by[hanging] = {count, other};
   }
   for (const auto& [hanging, held] : held_by) uf.unite(hanging, held.second);
+  joinContainerFloors(cloud, parts, owner, standing, top, n, uf);
   return joinParts(parts, uf);
 }
 

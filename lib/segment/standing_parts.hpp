@@ -29,7 +29,11 @@ namespace ccvfh::segment {
 // by a colour edge step 4 judged as a whole (`colour_edges`, pixel pairs across it:
 // connectedParts): a bottle's cap of another colour. (c) with `normals`: two parts that only
 // step 4's shape cut set apart (`shape_edges`), neither standing, are joined unless one is held
-// up by the other as in (b): slats of one blind, a lid's band and its top.
+// up by the other as in (b): slats of one blind, a lid's band and its top. (d) then, of any colour:
+// a standing object (the parts joined so far) that ends 1 cm or more lower than the standing
+// object surrounding it most in the image (beyond both ends of half or more of its rows and of its
+// columns, within 8 pixels), whose outline seen from above covers 60 % of it, is part of that
+// object: an open container's floor seen through its top.
 std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
                                                   const std::vector<std::pair<int, int>>& colour_edges,
                                                   const std::vector<std::pair<int, int>>& shape_edges,

@@ -97,45 +97,69 @@ TEST(StandingParts, APartSeenUnderAnotherButBeyondItsOutlineStaysApart) {
   EXPECT_EQ(joined.size(), 2u);
 }
 
-// A bowl seen from straight above (the camera 1 m over the table) on a 31x31 grid: part 0 its wall,
-// every pixel 7-12 pixels from (15, 15), from 2 cm up at its foot to the rim 7 cm up; part 1 its
-// floor, 1.2 cm up, the pixels within 4.5 of (15, 13) less the wall's. One green, both stand, and
-// the floor ends 6 cm lower. `whole_wall` false keeps only the wall behind the floor (rows up to
-// 15): a wall or a blind behind a lower object, which it does not surround.
+// A bowl seen from straight above (the camera 1 m over the table) on a 41x41 grid: its wall, every
+// pixel 7-17 pixels from (20, 20), from 2 cm up at its foot to the rim 7 cm up, one green; its
+// floor, 1.2 cm up, the pixels within 4.5 of (20, 18) less the wall's, `floor_rgb`. Part 0 is the
+// wall (with `split_wall` only its half behind the floor, rows up to 20, and part 2 the half in
+// front: they meet along 22 pixels), part 1 the floor. All stand, and the floor ends 6 cm lower.
+// `whole_wall` false keeps only the wall behind the floor: a wall or a blind behind a lower
+// object, which it does not surround.
 const Eigen::Vector4f kTableBelow(0, 0, -1, 1);  // height = 1 - z
-ccvfh::segment::testing::HandMadeFrame bowlFromAbove(bool whole_wall) {
-  constexpr int kSide = 31;
-  auto s = ccvfh::segment::testing::handMadeFrame(kSide, kSide, 2);
+struct BowlFromAbove {
+  bool whole_wall = true, split_wall = false;
+  std::array<std::uint8_t, 3> floor_rgb{170, 220, 190};
+};
+ccvfh::segment::testing::HandMadeFrame bowlFromAbove(const BowlFromAbove& b) {
+  constexpr int kSide = 41, kC = 20;
+  auto s = ccvfh::segment::testing::handMadeFrame(kSide, kSide, b.split_wall ? 3 : 2);
   for (int v = 0; v < kSide; ++v)
     for (int u = 0; u < kSide; ++u) {
-      const float r = std::hypot(static_cast<float>(u - 15), static_cast<float>(v - 15));
-      const bool wall = r >= 7 && r <= 12 && (whole_wall || v <= 15);
-      const bool floor = !wall && std::hypot(static_cast<float>(u - 15), static_cast<float>(v - 13)) <= 4.5f;
+      const float r = std::hypot(static_cast<float>(u - kC), static_cast<float>(v - kC));
+      const bool wall = r >= 7 && r <= 17 && (b.whole_wall || v <= kC);
+      const bool floor = !wall && std::hypot(static_cast<float>(u - kC), static_cast<float>(v - kC + 2)) <= 4.5f;
       auto& p = s.cloud[v * kSide + u];
-      p.r = 170; p.g = 220; p.b = 190;
       if (!wall && !floor) {
         p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
         continue;
       }
-      const float height = wall ? 0.07f - 0.05f * (r - 7) / 5 : 0.012f;
-      p.x = 0.005f * static_cast<float>(u - 15);
-      p.y = 0.005f * static_cast<float>(v - 15);
+      const float height = wall ? 0.07f - 0.05f * (r - 7) / 10 : 0.012f;
+      p.x = 0.005f * static_cast<float>(u - kC);
+      p.y = 0.005f * static_cast<float>(v - kC);
       p.z = 1.0f - height;
-      s.parts[wall ? 0 : 1].push_back(v * kSide + u);
+      const std::array<std::uint8_t, 3> c = wall ? std::array<std::uint8_t, 3>{170, 220, 190} : b.floor_rgb;
+      p.r = c[0]; p.g = c[1]; p.b = c[2];
+      s.parts[floor ? 1 : b.split_wall && v > kC ? 2 : 0].push_back(v * kSide + u);
     }
   return s;
 }
 
-TEST(StandingParts, AnOpenContainersFloorSurroundedByItsWallIsPartOfIt) {
-  const auto s = bowlFromAbove(true);
+std::size_t pointsOf(const std::vector<std::vector<int>>& parts) {
+  std::size_t n = 0;
+  for (const auto& p : parts) n += p.size();
+  return n;
+}
+
+TEST(StandingParts, AnOpenContainersFloorSurroundedByItsWallIsPartOfItOfAnyColour) {
+  // The floor lit from above: a glossy bowl's highlight whitens it (chromaticity 0.1 from the wall's).
+  for (const auto floor_rgb : {std::array<std::uint8_t, 3>{170, 220, 190}, std::array<std::uint8_t, 3>{240, 236, 238}}) {
+    const auto s = bowlFromAbove({true, false, floor_rgb});
+    const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kTableBelow, 0.032f);
+    ASSERT_EQ(joined.size(), 1u);
+    EXPECT_EQ(joined[0].size(), pointsOf(s.parts));
+  }
+}
+
+TEST(StandingParts, AFloorIsJoinedToAWallThatCameInTwoParts) {
+  // The wall before the floor and the wall behind it, joined by the same-rim rule first.
+  const auto s = bowlFromAbove({true, true});
   const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kTableBelow, 0.032f);
   ASSERT_EQ(joined.size(), 1u);
-  EXPECT_EQ(joined[0].size(), s.parts[0].size() + s.parts[1].size());
+  EXPECT_EQ(joined[0].size(), pointsOf(s.parts));
 }
 
 TEST(StandingParts, ALowerPartUnderAnothersOutlineThatDoesNotSurroundItStaysApart) {
   // Washington table_1: the cereal box under the outline of the window's blinds and sill behind it.
-  const auto s = bowlFromAbove(false);
+  const auto s = bowlFromAbove({false});
   const auto joined = ccvfh::segment::rejoinStandingParts(s.cloud, s.parts, {}, {}, kTableBelow, 0.032f);
   EXPECT_EQ(joined.size(), 2u);
 }
