@@ -280,7 +280,12 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
       if (hangsFrom(hanging, other)) hangs_from.emplace_back(hanging, other, count);
       continue;
     }
-    if (!standing[pair.first] || !standing[pair.second]) continue;
+    // The rules below join two parts standing on one level: both on the table, or both carried,
+    // their lowest points within the standing height of each other (a bowl's inside and outside
+    // on a box: mOSD test57).
+    if (standing[pair.first] != standing[pair.second] ||
+        (!standing[pair.first] && std::abs(bottom[pair.first] - bottom[pair.second]) >= standing_height))
+      continue;
     // A flared rim hides the wall just under it from a camera above: the rim (with the inside) and
     // the wall below meet in the image at a depth jump, the upper pixel nearer, and the rim's
     // outline covers the wall seen from above (0.95-1 of it over the bowl of Washington table_1's

@@ -14,11 +14,12 @@ namespace ccvfh::segment {
 
 // Re-joins touching parts (within 3 pixels in the image) of one material (mean chromaticity within
 // 0.05: two objects that meet in the image are seldom of one colour, the parts of one object are)
-// when (a) both stand on the support plane (their lowest percentile is below `standing_height`)
-// and end at the same height (within 1 cm) along a boundary of at least 20 pixels: the inside and
-// the outside of one open container end at its rim. (a) is a heuristic; it wrongly joins two
-// equally tall objects of one colour, one behind the other, that touch in the image. (a') both
-// stand and one overhangs the other: along at least 10 pixels the part above in the image is
+// when (a) both stand on the support plane (their lowest percentile is below `standing_height`),
+// or neither does and their lowest percentiles are within `standing_height` of each other (both
+// carried by one object: a bowl on a box), and they end at the same height (within 1 cm) along a
+// boundary of at least 20 pixels: the inside and the outside of one open container end at its rim. (a) is a heuristic; it wrongly joins two
+// equally tall objects of one colour, one behind the other, that touch in the image. (a') as (a)
+// for the level, and one overhangs the other: along at least 10 pixels the part above in the image is
 // nearer by more than 2 cm than the part under it (twice as often as any other vertical contact),
 // and its outline seen from above covers 60 % of the lower part's points: a flared rim and the
 // wall it hides. (b) with
