@@ -108,7 +108,8 @@ std::pair<int, float> surroundingPart(const std::vector<int>& owner, int w, int 
   }
   std::pair<int, float> best{-1, 0.0f};
   std::sort(by_rows.begin(), by_rows.end());  // ties: the first part
-  for (const auto& [o, r] : by_rows) {
+  for (const auto& row : by_rows) {
+    const int o = row.first, r = row.second;  // not a structured binding: a lambda captures it
     const auto c = std::find_if(by_cols.begin(), by_cols.end(), [&](const auto& e) { return e.first == o; });
     if (c == by_cols.end()) continue;
     const float share = std::min(static_cast<float>(r) / static_cast<float>(n_rows),
