@@ -44,7 +44,7 @@ struct Item {
   Vec3 size;
   bool round = false;
   bool flat_top = true;  // something can rest on it
-  double carry_z = -1;   // the height something on it rests at, above its base (-1: its top; a plate: its floor)
+  double floor = 0;      // a plate: the height above its base of the floor things stand on (placeOnFloor)
   double foot = 0;       // round things: the radius of the disc it stands on (a plate: its floor's)
   std::vector<Vec3> palette;
 };
@@ -191,7 +191,7 @@ Item board(Rng& rng) {
 // A hollow shape of revolution: `profile_r` over `profile_z` (fractions of the height from the
 // base up), open at the top with walls `wall` thick and its inside floor `floor` above its base (a
 // foot ring: a real bowl's is 8-15 mm up, above a table's noise band), its inside one colour (the
-// body's or a light glaze).
+// body's or a light glaze). Draws in a fixed order: one draw per statement.
 RevolveParams hollowParams(Rng& rng, std::vector<double> z, std::vector<double> r, double h, double wall,
                            double floor, const Vec3& body) {
   RevolveParams p;
@@ -201,10 +201,28 @@ RevolveParams hollowParams(Rng& rng, std::vector<double> z, std::vector<double> 
   p.body_hsv = body;
   p.wall = wall;
   p.floor = floor;
-  p.inside_hsv = uniform(rng, 0, 1) < 0.65 ? body : Vec3(uniform(rng, 0, 360), uniform(rng, 0, 0.06), uniform(rng, 0.8, 0.95));
+  p.inside_hsv = body;
+  if (uniform(rng, 0, 1) >= 0.65) {
+    const double value = uniform(rng, 0.8, 0.95), saturation = uniform(rng, 0, 0.06);
+    p.inside_hsv = {uniform(rng, 0, 360), saturation, value};
+  }
   p.specular = uniform(rng, 0.2, 0.5);
   p.shininess = 40;
   return p;
+}
+
+// The item of a hollow thing: round, nothing rests on its rim, standing on a disc of radius `foot`;
+// scene_NNN.json records its colours, wall and floor.
+Item hollowItem(const std::string& kind, RevolveParams p, std::uint64_t seed, const Vec3& size, double foot) {
+  p.seed = seed;
+  Item it = finish(kind, std::make_shared<RevolveShape>(p), size,
+                   {{"body_hsv", hsvArray(p.body_hsv)}, {"inside_hsv", hsvArray(p.inside_hsv)}, {"wall_m", p.wall},
+                    {"floor_m", p.floor}});
+  it.round = true;
+  it.flat_top = false;
+  it.foot = foot;
+  it.palette = {p.body_hsv};
+  return it;
 }
 
 // A bowl: rim radius 5.5-9 cm, 4.5-8 cm high, its foot half to 0.6 of the rim, curving out.
@@ -213,15 +231,9 @@ Item bowl(Rng& rng) {
   const Vec3 body = randomColour(rng);
   std::vector<double> r;
   for (double f : {0.0, 0.35, 0.7, 0.9, 1.0}) r.push_back(r0 + f * (R - r0));
-  RevolveParams p = hollowParams(rng, {0, 0.15, 0.4, 0.7, 1}, r, h, uniform(rng, 0.003, 0.005), uniform(rng, 0.008, 0.015), body);
-  p.seed = rng();
-  Item it = finish("bowl", std::make_shared<RevolveShape>(p), {2 * R, 2 * R, h},
-                   {{"body_hsv", hsvArray(body)}, {"inside_hsv", hsvArray(p.inside_hsv)}, {"wall_m", p.wall}, {"floor_m", p.floor}});
-  it.round = true;
-  it.flat_top = false;
-  it.foot = r0;
-  it.palette = {body};
-  return it;
+  const double floor = uniform(rng, 0.008, 0.015), wall = uniform(rng, 0.003, 0.005);
+  const RevolveParams p = hollowParams(rng, {0, 0.15, 0.4, 0.7, 1}, r, h, wall, floor, body);
+  return hollowItem("bowl", p, rng(), {2 * R, 2 * R, h}, r0);
 }
 
 // A mug: radius 3.5-4.5 cm, 8-11 cm high, a handle on its side; its footprint is the disc that
@@ -229,7 +241,8 @@ Item bowl(Rng& rng) {
 Item mug(Rng& rng) {
   const double r = uniform(rng, 0.035, 0.045), h = uniform(rng, 0.08, 0.11);
   const Vec3 body = randomColour(rng);
-  RevolveParams p = hollowParams(rng, {0, 0.03, 1}, {r - 0.002, r, r}, h, uniform(rng, 0.003, 0.004), uniform(rng, 0.006, 0.012), body);
+  const double floor = uniform(rng, 0.006, 0.012), wall = uniform(rng, 0.003, 0.004);
+  RevolveParams p = hollowParams(rng, {0, 0.03, 1}, {r - 0.002, r, r}, h, wall, floor, body);
   p.handle = true;
   p.handle_radius = uniform(rng, 0.022, 0.03);
   p.handle_thickness = uniform(rng, 0.005, 0.007);
@@ -244,15 +257,8 @@ Item mug(Rng& rng) {
     b.hsv = randomColour(rng);
     p.bands.push_back(b);
   }
-  p.seed = rng();
   const double reach = r + p.handle_radius + p.handle_thickness;
-  Item it = finish("mug", std::make_shared<RevolveShape>(p), {2 * reach, 2 * reach, h},
-                   {{"body_hsv", hsvArray(body)}, {"inside_hsv", hsvArray(p.inside_hsv)}, {"wall_m", p.wall}, {"floor_m", p.floor}});
-  it.round = true;
-  it.flat_top = false;
-  it.foot = r - 0.002;
-  it.palette = {body};
-  return it;
+  return hollowItem("mug", p, rng(), {2 * reach, 2 * reach, h}, r - 0.002);
 }
 
 // A plate: rim radius 9-13 cm, 1.5-2.5 cm high, a flat floor of 0.6-0.75 of the rim 6-11 mm up; a
@@ -261,14 +267,9 @@ Item plate(Rng& rng) {
   const double R = uniform(rng, 0.09, 0.13), h = uniform(rng, 0.015, 0.025), r0 = uniform(rng, 0.6, 0.75) * R;
   const Vec3 body = randomColour(rng);
   const double wall = uniform(rng, 0.003, 0.004), floor = uniform(rng, 0.006, 0.011);
-  RevolveParams p = hollowParams(rng, {0, 0.3, 1}, {r0, r0 + 0.2 * (R - r0), R}, h, wall, floor, body);
-  p.seed = rng();
-  Item it = finish("plate", std::make_shared<RevolveShape>(p), {2 * R, 2 * R, h},
-                   {{"body_hsv", hsvArray(body)}, {"inside_hsv", hsvArray(p.inside_hsv)}, {"wall_m", p.wall}, {"floor_m", p.floor}});
-  it.round = true;
-  it.carry_z = floor;
-  it.foot = r0 - wall;
-  it.palette = {body};
+  const RevolveParams p = hollowParams(rng, {0, 0.3, 1}, {r0, r0 + 0.2 * (R - r0), R}, h, wall, floor, body);
+  Item it = hollowItem("plate", p, rng(), {2 * R, 2 * R, h}, r0 - wall);
+  it.floor = floor;
   return it;
 }
 
@@ -376,7 +377,7 @@ class Builder {
   int placeOnFloor(const Item& it, int carrier, double gap) {
     const Item& c = items_[static_cast<std::size_t>(carrier)];
     const Footprint& cf = feet_[static_cast<std::size_t>(carrier)];
-    const double z = base_[static_cast<std::size_t>(carrier)] + c.carry_z, room = c.foot - it.foot;
+    const double z = base_[static_cast<std::size_t>(carrier)] + c.floor, room = c.foot - it.foot;
     for (int attempt = 0; attempt < 30 && room >= 0; ++attempt) {
       const double rad = room * std::sqrt(uniform(rng_, 0, 1)), ang = uniform(rng_, 0, 2 * kPi);
       const Vec3 pos(cf.c.x() + rad * std::cos(ang), cf.c.y() + rad * std::sin(ang), z);
