@@ -60,7 +60,7 @@ Segmentation segmentOnSupport(const io::Cloud& cloud, const SegmentOptions& opt,
   if (normals_job.valid()) normals_job.get();
   if (seg.support)
     parts = rejoinStandingParts(cloud, std::move(parts), colour_edges, shape_edges, seg.support->coefficients,
-                                kStandingHeight, &normals);
+                                kStandingHeight, &normals, opt.normal_window);
 
   std::vector<std::vector<int>> big;
   for (auto& p : parts)

@@ -1,7 +1,6 @@
 #include "segment/standing_parts.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -47,13 +46,12 @@ float coveredFromAbove(const io::Cloud& cloud, const Eigen::Vector3f& up, const 
 }
 
 // What surrounds `part` in the image most: of the parts `owner` names, the one found beyond both
-// ends of the most rows that cross `part`, and of the most columns, within kEnclosureReach pixels
-// over pixels of any other part or of none (the up-facing crease between a container's floor and
-// its wall leaves strips of pixels cut from both, up to two normal windows wide). Returns that
-// part and the lesser of its shares of the rows and of the columns; (-1, 0) when none.
-constexpr int kEnclosureReach = 8;
+// ends of the most rows that cross `part`, and of the most columns, within `reach` pixels over
+// pixels of any other part or of none (the up-facing crease between a container's floor and its
+// wall leaves strips of pixels cut from both, up to two normal windows wide). Returns that part and
+// the lesser of its shares of the rows and of the columns; (-1, 0) when none.
 std::pair<int, float> surroundingPart(const std::vector<int>& owner, int w, int h, const std::vector<int>& part,
-                                      int self) {
+                                      int self, int reach) {
   int u0 = w, u1 = -1, v0 = h, v1 = -1;
   for (int i : part) {
     u0 = std::min(u0, i % w); u1 = std::max(u1, i % w);
@@ -68,29 +66,26 @@ std::pair<int, float> surroundingPart(const std::vector<int>& owner, int w, int 
     auto& c = cols[u - u0];
     c = {std::min(c.first, v), std::max(c.second, v)};
   }
-  // The parts met beyond an end (at most one per pixel walked).
-  struct Met {
-    std::array<int, kEnclosureReach> part;
-    int n = 0;
-  };
-  auto met = [&](int u, int v, int du, int dv) {
-    Met m;
-    for (int d = 1; d <= kEnclosureReach; ++d) {
+  // The parts met beyond an end (at most one per pixel walked), into `m`.
+  auto met = [&](int u, int v, int du, int dv, std::vector<int>& m) {
+    m.clear();
+    for (int d = 1; d <= reach; ++d) {
       const int x = u + d * du, y = v + d * dv;
       if (x < 0 || y < 0 || x >= w || y >= h) break;
       const int o = owner[y * w + x];
-      if (o >= 0 && o != self && std::find(m.part.begin(), m.part.begin() + m.n, o) == m.part.begin() + m.n)
-        m.part[m.n++] = o;
+      if (o >= 0 && o != self && std::find(m.begin(), m.end(), o) == m.end()) m.push_back(o);
     }
-    return m;
   };
   // Parts met beyond both ends of a line, counted per part (few parts: a flat list).
   using Counts = std::vector<std::pair<int, int>>;
-  auto count = [&](const Met& a, const Met& b, Counts& n) {
-    for (int i = 0; i < a.n; ++i) {
-      if (std::find(b.part.begin(), b.part.begin() + b.n, a.part[i]) == b.part.begin() + b.n) continue;
-      auto it = std::find_if(n.begin(), n.end(), [&](const auto& e) { return e.first == a.part[i]; });
-      if (it == n.end()) n.emplace_back(a.part[i], 1);
+  std::vector<int> first, last;
+  first.reserve(reach);
+  last.reserve(reach);
+  auto count = [&](Counts& n) {
+    for (int o : first) {
+      if (std::find(last.begin(), last.end(), o) == last.end()) continue;
+      auto it = std::find_if(n.begin(), n.end(), [&](const auto& e) { return e.first == o; });
+      if (it == n.end()) n.emplace_back(o, 1);
       else ++it->second;
     }
   };
@@ -99,12 +94,16 @@ std::pair<int, float> surroundingPart(const std::vector<int>& owner, int w, int 
   for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
     if (rows[k].second < 0) continue;
     ++n_rows;
-    count(met(rows[k].first, v0 + k, -1, 0), met(rows[k].second, v0 + k, 1, 0), by_rows);
+    met(rows[k].first, v0 + k, -1, 0, first);
+    met(rows[k].second, v0 + k, 1, 0, last);
+    count(by_rows);
   }
   for (int k = 0; k < static_cast<int>(cols.size()); ++k) {
     if (cols[k].second < 0) continue;
     ++n_cols;
-    count(met(u0 + k, cols[k].first, 0, -1), met(u0 + k, cols[k].second, 0, 1), by_cols);
+    met(u0 + k, cols[k].first, 0, -1, first);
+    met(u0 + k, cols[k].second, 0, 1, last);
+    count(by_cols);
   }
   std::pair<int, float> best{-1, 0.0f};
   std::sort(by_rows.begin(), by_rows.end());  // ties: the first part
@@ -124,13 +123,13 @@ std::pair<int, float> surroundingPart(const std::vector<int>& owner, int w, int 
 // chromaticity 0.07-0.19 from the wall's in the synthetic hollow scenes). After the rules above
 // (a bowl's wall often comes in two parts, before and behind the floor, that they join), a
 // standing object is part of the standing object that surrounds it most in the image
-// (surroundingPart: on half or more of its rows and of its columns) when it ends lower (by the
-// same-rim rule's 1 cm) and that object's outline seen from above covers it (the overhang rule's
-// 60 %). Something in front of a wall or a blind lies under their outline too, but they do not
-// surround it: the table shows below it.
+// (surroundingPart within `reach` pixels: on half or more of its rows and of its columns) when it
+// ends lower (by the same-rim rule's 1 cm) and that object's outline seen from above covers it
+// (the overhang rule's 60 %). Something in front of a wall or a blind lies under their outline
+// too, but they do not surround it: the table shows below it.
 void joinContainerFloors(const io::Cloud& cloud, const std::vector<std::vector<int>>& parts,
                          const std::vector<int>& owner, const std::vector<char>& standing,
-                         const std::vector<float>& top, const Eigen::Vector3f& up, UnionFind& uf) {
+                         const std::vector<float>& top, const Eigen::Vector3f& up, int reach, UnionFind& uf) {
   const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
   // The objects so far, by root part: their parts, top and whether one of their parts stands.
   std::vector<std::vector<int>> members(parts.size());
@@ -158,7 +157,7 @@ void joinContainerFloors(const io::Cloud& cloud, const std::vector<std::vector<i
   std::vector<std::pair<int, int>> joins;
   for (int r = 0; r < static_cast<int>(parts.size()); ++r) {
     if (members[r].empty() || !g_standing[r]) continue;
-    const auto [outer, share] = surroundingPart(g_owner, w, h, pixelsOf(r), r);
+    const auto [outer, share] = surroundingPart(g_owner, w, h, pixelsOf(r), r, reach);
     if (outer < 0 || share < 0.5f || !g_standing[outer] || g_top[r] >= g_top[outer] - 0.01f) continue;
     if (coveredFromAbove(cloud, up, pixelsOf(outer), pixelsOf(r)) >= kOverhangCover) joins.emplace_back(r, outer);
   }
@@ -171,7 +170,7 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
                                                   const std::vector<std::pair<int, int>>& colour_edges,
                                                   const std::vector<std::pair<int, int>>& shape_edges,
                                                   const Eigen::Vector4f& support, float standing_height,
-                                                  const NormalImage* normals) {
+                                                  const NormalImage* normals, int normal_window) {
   const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
   std::vector<int> owner(cloud.size(), -1);
   std::vector<char> standing(parts.size(), 0);
@@ -316,7 +315,7 @@ std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::v
     if (it == held_by.end() || count > it->second.first) held_by[hanging] = {count, other};
   }
   for (const auto& [hanging, held] : held_by) uf.unite(hanging, held.second);
-  joinContainerFloors(cloud, parts, owner, standing, top, n, uf);
+  joinContainerFloors(cloud, parts, owner, standing, top, n, 2 * normal_window, uf);
   return joinParts(parts, uf);
 }
 

@@ -9,6 +9,7 @@
 
 #include "io/cloud_io.hpp"
 #include "segment/pixel_normals.hpp"
+#include "segment/segment_options.hpp"
 
 namespace ccvfh::segment {
 
@@ -33,13 +34,15 @@ namespace ccvfh::segment {
 // up by the other as in (b): slats of one blind, a lid's band and its top. (d) then, of any colour:
 // a standing object (the parts joined so far) that ends 1 cm or more lower than the standing
 // object surrounding it most in the image (beyond both ends of half or more of its rows and of its
-// columns, within 8 pixels), whose outline seen from above covers 60 % of it, is part of that
-// object: an open container's floor seen through its top.
+// columns, within two `normal_window`s: the strips step 4's crease cut leaves), whose outline seen
+// from above covers 60 % of it, is part of that object: an open container's floor seen through its
+// top.
 std::vector<std::vector<int>> rejoinStandingParts(const io::Cloud& cloud, std::vector<std::vector<int>> parts,
                                                   const std::vector<std::pair<int, int>>& colour_edges,
                                                   const std::vector<std::pair<int, int>>& shape_edges,
                                                   const Eigen::Vector4f& support, float standing_height,
-                                                  const NormalImage* normals = nullptr);
+                                                  const NormalImage* normals = nullptr,
+                                                  int normal_window = SegmentOptions{}.normal_window);
 
 // Splits an object carried by another that the crease test could not separate (faces flush, same
 // colour): if a sizeable patch of up-facing pixels (normal within 15 degrees of the support normal)
