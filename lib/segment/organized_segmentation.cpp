@@ -77,6 +77,16 @@ Segmentation segmentOnSupport(const io::Cloud& cloud, const SegmentOptions& opt,
   return seg;
 }
 
+// Whether any object's lowest points lie within kStandingHeight of the support: what a support
+// carries. Taken for the support, a floor seen beyond a table's edge carries nothing; the table and
+// its edge, 40 cm and more above the floor, are what is left above it.
+bool anythingStands(const io::Cloud& cloud, const Segmentation& seg) {
+  for (const auto& o : seg.objects)
+    for (int i : o.indices)
+      if (heightAbove(seg.support->coefficients, cloud[i]) <= kStandingHeight) return true;
+  return false;
+}
+
 // Height of `upper`'s point nearest the camera (the foot of the perpendicular from the origin)
 // above `lower`: positive when `upper` lies above it.
 float heightOfPlaneAbove(const Eigen::Vector4f& upper, const Eigen::Vector4f& lower) {
@@ -98,17 +108,21 @@ Segmentation segmentOrganized(const io::Cloud& cloud, const SegmentOptions& opt,
     return seg;
   }
   Segmentation seg = segmentOnSupport(cloud, opt, work, keep);
-  // A small table seen with the floor beyond it: the floor is the larger plane, and the table, nearer
-  // the camera than any floor pixel, lies outside the floor's outline with everything on it (the
-  // shared Washington ball frames: nothing was left). When nothing stands on the support, its band
-  // is taken out and the next up-facing plane is the support, if it lies above the refused one (a
-  // floor under an empty table must not make the table an object). The refused planes follow the
-  // new support's in `planes`. A scene with an object on its support is segmented as before.
-  if (!seg.objects.empty() || !seg.support) return seg;
+  // A table seen with the floor beyond it: the floor is the larger plane, and the table, nearer the
+  // camera than any floor pixel, lies outside the floor's outline with everything on it (the shared
+  // Washington ball frames: nothing was left), or the table's top and its edge are left as objects
+  // that stand on nothing (the synthetic cropped scenes). When nothing stands on the support, its
+  // band is taken out and the next up-facing plane is the support, if it lies above the refused one
+  // (a floor under an empty table must not make the table an object). The refused planes follow
+  // the new support's in `planes`. A scene with an object standing on its support is segmented as
+  // before.
+  if (!seg.support || anythingStands(cloud, seg)) return seg;
   const PlaneModel floor = *seg.support;
   clearPlaneBand(cloud, opt, floor.coefficients, keep);
   Segmentation above = segmentOnSupport(cloud, opt, work, std::move(keep));
-  if (above.objects.empty() || !above.support ||
+  // Only an up-facing plane: where none is left, removeSupport takes the largest wall.
+  const float up_cos = std::cos(opt.max_support_tilt_deg * static_cast<float>(M_PI) / 180.0f);
+  if (above.objects.empty() || !above.support || -above.support->coefficients[1] < up_cos ||
       heightOfPlaneAbove(above.support->coefficients, floor.coefficients) <= opt.minHeight("organized"))
     return seg;
   above.planes.push_back(floor);

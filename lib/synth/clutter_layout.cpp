@@ -559,8 +559,9 @@ void hollow(Builder& b, Rng& rng) {
   drawCamera(rng, b.L, c + Vec3(0, 0, 0.04), {0.7, 1.15}, {25, 70}, 55);
 }
 
-// The structures behind the table: what a segmentation must leave out. Label 2 + kind.
-enum Backdrop { kWall = 0, kSill = 1, kShelves = 2, kBlinds = 3 };
+// The structures behind the table, the table's edge and the floor below it: what a segmentation
+// must leave out. Label 2 + kind.
+enum Backdrop { kWall = 0, kSill = 1, kShelves = 2, kBlinds = 3, kTableEdge = 4, kFloorSurface = 5 };
 
 void addBackground(SceneLayout& L, const std::shared_ptr<const Shape>& shape, const Vec3& pos, int kind,
                    const Eigen::Matrix3d& rot = Eigen::Matrix3d::Identity()) {
@@ -580,7 +581,11 @@ std::shared_ptr<const Shape> slab(const Vec3& size, const Vec3& hsv, double spec
   return std::make_shared<BoxShape>(p);
 }
 
-constexpr double kFloor = -0.75;  // the floor under the table (world z); it gives no return, as before
+// The floor under the table (world z). It gives no return except in the cropped group, which draws
+// it (as before it was drawn, for the files of the other groups).
+constexpr double kFloor = -0.75;
+// The top of the table's edge face, under the table's plane (which hides it from above).
+constexpr double kEdgeBelowTop = 0.002;
 
 // A wall of paint colour in the plane y = y, from the floor up, with an optional window hole
 // [x0, x1] x [z0, z1] (through the glass the sensor gets no return).
@@ -677,6 +682,18 @@ void cropped(Builder& b, Rng& rng) {
   for (int n = uniformInt(rng, 3, 5); n > 0; --n) b.placeFree(randomObject(rng), c, 0.24, 0.02);
   const double off = uniform(rng, 0.1, 0.22), ang = uniform(rng, 0, 2 * kPi);
   drawCamera(rng, L, c + Vec3(off * std::cos(ang), off * std::sin(ang), 0.04), {0.6, 0.9}, {35, 65}, 55);
+  // A real table's edge is a face a few centimetres thick, and beyond it the sensor sees the floor:
+  // both are drawn after the camera, so that the layout and the view are drawn as before them.
+  const double thick = uniform(rng, 0.018, 0.045);
+  const double edge_value = L.table.hsv_a.z() * uniform(rng, 0.7, 1.0);
+  addBackground(L, slab({L.table.x1 - L.table.x0, L.table.y1 - L.table.y0, thick}, {L.table.hsv_a.x(), L.table.hsv_a.y(), edge_value}),
+                {(L.table.x0 + L.table.x1) / 2, (L.table.y0 + L.table.y1) / 2, -thick - kEdgeBelowTop}, kTableEdge);
+  const double floor_hue = uniform(rng, 0, 360), floor_sat = uniform(rng, 0.0, 0.3);
+  const double floor_value = uniform(rng, 0.25, 0.7);
+  addBackground(L, slab({6, 6, 0.02}, {floor_hue, floor_sat, floor_value}), {0, 0, kFloor - 0.02}, kFloorSurface);
+  L.background_json = nlohmann::json::array(
+      {{{"label", 2 + kTableEdge}, {"kind", "table_edge"}, {"thickness_m", thick}},
+       {{"label", 2 + kFloorSurface}, {"kind", "floor"}, {"top_world_z", kFloor}}});
 }
 
 }  // namespace
@@ -703,7 +720,8 @@ SceneLayout drawClutterLayout(const std::string& group, Rng& rng) {
 bool clutterFrameAccepted(const std::string& group, const RenderedFrame& fr) {
   const int W = fr.width(), H = fr.height();
   if (group == "cropped") {
-    // An object on the image border along at least 10 pixels, and 3 % of the frame beyond the table.
+    // An object on the image border along at least 10 pixels, and 3 % of the frame beyond the table
+    // (the table's edge, the floor or no return).
     int border = 0, beyond = 0;
     for (int v = 0; v < H; ++v)
       for (int u = 0; u < W; ++u) {
@@ -711,7 +729,7 @@ bool clutterFrameAccepted(const std::string& group, const RenderedFrame& fr) {
         const int seen = fr.visible_id[static_cast<std::size_t>(v) * static_cast<std::size_t>(W) + static_cast<std::size_t>(u)];
         const bool edge = u == 0 || v == 0 || u == W - 1 || v == H - 1;
         border += edge && id >= 2 && id < kBackgroundId;
-        beyond += seen < 0;
+        beyond += seen < 0 || seen >= kBackgroundId;
       }
     return border >= 10 && beyond >= W * H * 3 / 100;
   }

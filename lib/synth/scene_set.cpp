@@ -23,8 +23,8 @@ namespace {
 
 constexpr int kMinVisiblePoints = 300;
 constexpr const char* kBackgroundConvention =
-    "mOSD: 0 no return, 1 table, 2-9 what stands behind the table (2 wall, 3 sill, 4 shelves, 5 blinds; not "
-    "objects), 10 k for object k (k >= 2)";  // "every object visible": enough points to segment and describe
+    "mOSD: 0 no return, 1 table, 2-9 what stands behind or below the table (2 wall, 3 sill, 4 shelves, 5 blinds, "
+    "6 the table's edge, 7 the floor; not objects), 10 k for object k (k >= 2)";  // "every object visible": enough points to segment and describe
 
 std::string sceneName(int index) {
   char buf[32];

@@ -232,20 +232,31 @@ TEST(ClutterScenes, BackgroundStructuresAreInViewAndNeverObjects) {
   EXPECT_GE(kinds.size(), 3u) << "the scenes show several kinds of background";
 }
 
-TEST(ClutterScenes, CroppedScenesCutObjectsAtTheImageBorder) {
+TEST(ClutterScenes, CroppedScenesCutObjectsAtTheImageBorderAndShowTheTablesEdgeAndTheFloor) {
+  std::size_t edge_seen = 0, floor_seen = 0;
   for (int index = 0; index < 3; ++index) {
     const SceneResult r = clutterScene("cropped", index);
     std::set<std::uint32_t> cut;
-    std::size_t none = 0;
+    std::size_t beyond = 0, edge = 0, floor = 0;
     for (int v = 0; v < 480; ++v)
       for (int u = 0; u < 640; ++u) {
         const std::uint32_t l = r.labels[static_cast<std::size_t>(v) * 640 + static_cast<std::size_t>(u)].label;
         if ((u == 0 || v == 0 || u == 639 || v == 479) && l >= 20) cut.insert(l);
-        none += l == 0;
+        beyond += l == 0 || l == 6 || l == 7;
+        edge += l == 6;
+        floor += l == 7;
       }
     EXPECT_GE(cut.size(), 1u) << "scene " << index << ": no object touches the image border";
-    EXPECT_GE(none, 640u * 480u * 3 / 100) << "scene " << index << ": the table's edge is not in view";
+    EXPECT_GE(beyond, 640u * 480u * 3 / 100) << "scene " << index << ": the table's edge is not in view";
+    // The edge face lies under the table's top and the floor 75 cm below it, both labelled as no object.
+    const double thick = r.description["background"][0]["thickness_m"];
+    EXPECT_GE(thick, 0.018) << "scene " << index;
+    EXPECT_EQ(r.description["background"][1]["kind"], "floor") << "scene " << index;
+    edge_seen += edge > 0;
+    floor_seen += floor >= 640u * 480u / 100u;
   }
+  EXPECT_GE(edge_seen, 2u) << "the table's edge face is seen";
+  EXPECT_GE(floor_seen, 2u) << "the floor is seen beyond the table";
 }
 
 TEST(ClutterScenes, HollowThingsAreOpenAndStandOnAPlatesFloor) {

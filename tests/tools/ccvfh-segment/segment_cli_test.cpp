@@ -77,6 +77,29 @@ TEST(SegmentCli, EmptyTableIsASuccessWithAWarning) {
   EXPECT_TRUE(j["objects"].empty());
 }
 
+// A cropped clutter scene whose floor, seen beyond the table's edge, is the largest plane (seed 1,
+// scene 5): the table top and its edge, left above the floor, stand on nothing, so the table is the
+// support (its plane as the scene's JSON gives it) and the floor follows it in `planes`.
+TEST(SegmentCli, TheTableIsTheSupportWhereTheFloorBeyondItsEdgeIsTheLargestPlane) {
+  ScratchDir dir;
+  ASSERT_EQ(runTool("ccvfh-synth", "-q scenes --clutter cropped --count 1 --first-index 5 --seed 1 --output " +
+                                       shellQuote((dir / "scenes").string()))
+                .exit_code,
+            0);
+  const auto r = runTool("ccvfh-segment", shellQuote((dir / "scenes/scene_005.pcd").string()) + " --output " +
+                                              shellQuote((dir / "out").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto truth = nlohmann::json::parse(test::readText(dir / "scenes/scene_005.json"));
+  const auto j = nlohmann::json::parse(test::readText(dir / "out/segments.json"));
+  ASSERT_EQ(j["planes"].size(), 2u);
+  const auto& table = truth["table"]["plane_camera"];
+  const auto& support = j["plane"]["coefficients"];
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(double(support[k]), double(table[k]), 0.01) << "coefficient " << k;
+  // The floor lies 75 cm under the table: its plane is farther from the camera by as much, tilted.
+  EXPECT_GT(double(j["planes"][1]["coefficients"][3]) - double(table[3]), 0.6);
+  EXPECT_GE(j["objects"].size(), 3u);
+}
+
 TEST(SegmentCli, NoFinitePointIsExit2WithOneLine) {
   ScratchDir dir;
   io::Cloud c;
