@@ -107,9 +107,10 @@ TEST(Segmentation, SplitsABoxStandingOnABox) {
 // box on the table is found. Accepting any plane (--max-support-tilt 180) shows the scene does test
 // it: then the wall is the support and the box goes with the table.
 TEST(Segmentation, AWallLargerThanTheTableIsNotTheSupport) {
+  // The wall 0.75 m along the table fills more of the frame than the table before it.
   const auto scene = test::renderScene(320, 240,
-                                       {{0.0f, 1.0f, 0.08f, 0.06f, 0.10f, 0, 200, 30, 30},
-                                        {0.0f, 1.65f, 1.5f, 0.05f, 2.0f, 0, 220, 220, 200}},
+                                       {{0.0f, 0.6f, 0.08f, 0.06f, 0.10f, 0, 200, 30, 30},
+                                        {0.0f, 0.8f, 1.5f, 0.05f, 2.0f, 0, 220, 220, 200}},
                                        {}, 0.0005f);
   const float up_cos = std::cos(75.0f * static_cast<float>(M_PI) / 180.0f);
   SegmentOptions any;

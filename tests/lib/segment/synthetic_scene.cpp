@@ -38,7 +38,7 @@ SyntheticScene renderScene(int width, int height, const std::vector<SyntheticBox
   // Optical axes expressed in the table frame.
   const Eigen::Vector3f ox(1, 0, 0);
   const Eigen::Vector3f oz(0, -std::sin(pitch), std::cos(pitch));
-  const Eigen::Vector3f oy = oz.cross(ox);  // down-ish
+  const Eigen::Vector3f oy = ox.cross(oz);  // down the table, as a camera held upright sees it
   std::mt19937_64 rng(seed);
   std::normal_distribution<float> noise(0.0f, 1.0f);
   SyntheticScene s;
