@@ -581,8 +581,8 @@ std::shared_ptr<const Shape> slab(const Vec3& size, const Vec3& hsv, double spec
   return std::make_shared<BoxShape>(p);
 }
 
-// The floor under the table (world z). It gives no return except in the cropped group, which draws
-// it (as before it was drawn, for the files of the other groups).
+// The floor under the table (world z). Only the cropped group draws it; in the other groups it gives
+// no return, as it did before the cropped group drew it, so their files are as they were.
 constexpr double kFloor = -0.75;
 // The top of the table's edge face, under the table's plane (which hides it from above).
 constexpr double kEdgeBelowTop = 0.002;
@@ -682,8 +682,7 @@ void cropped(Builder& b, Rng& rng) {
   for (int n = uniformInt(rng, 3, 5); n > 0; --n) b.placeFree(randomObject(rng), c, 0.24, 0.02);
   const double off = uniform(rng, 0.1, 0.22), ang = uniform(rng, 0, 2 * kPi);
   drawCamera(rng, L, c + Vec3(off * std::cos(ang), off * std::sin(ang), 0.04), {0.6, 0.9}, {35, 65}, 55);
-  // A real table's edge is a face a few centimetres thick, and beyond it the sensor sees the floor:
-  // both are drawn after the camera, so that the layout and the view are drawn as before them.
+  // A real table's edge is a face a few centimetres thick, and beyond it the sensor sees the floor.
   const double thick = uniform(rng, 0.018, 0.045);
   const double edge_value = L.table.hsv_a.z() * uniform(rng, 0.7, 1.0);
   addBackground(L, slab({L.table.x1 - L.table.x0, L.table.y1 - L.table.y0, thick}, {L.table.hsv_a.x(), L.table.hsv_a.y(), edge_value}),
