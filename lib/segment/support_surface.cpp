@@ -31,6 +31,15 @@ constexpr int kBelowSteps = 40;
 // Down a wall seen from above each pixel is a little farther; down the image on the table top,
 // nearer. A step nearer than this (beyond noise) ends the walk.
 constexpr float kNearerStep = 0.005f;
+// Seen steeply from above, the table top under an object's foot comes nearer by less than noise
+// from pixel to pixel, or goes farther. There the walk would run on over the table to its edge and
+// down the edge's face, and the object would be taken for something behind the table. So this many
+// pixels in a row on the table's plane (within kOnPlane of it) end the walk too. A wall going down
+// past the table's edge crosses that band in fewer: 5 pixels cost the synthetic background scenes
+// their walls; 10 and 20 give the same figures on every real source, 20 keeps fewer objects near
+// the edge (docs/results/segmentation.md, "The table's edge and the floor").
+constexpr int kLevelSteps = 10;
+constexpr float kOnPlane = 0.008f;
 
 // Planes tried beyond --max-planes when the largest ones face sideways: a corner shows two walls.
 constexpr int kMaxWalls = 2;
@@ -123,6 +132,7 @@ float reachesBelowSupport(const io::Cloud& cloud, const std::vector<int>& part, 
     if (v0 < 0) continue;
     ++columns;
     Eigen::Vector3f prev = cloud[v0 * w + u].getVector3fMap();
+    int on_plane = 0;
     for (int v = v0 + 1; v < h && v <= v0 + max_steps; ++v) {
       const auto& q = cloud[v * w + u];
       if (!std::isfinite(q.z)) break;
@@ -130,7 +140,10 @@ float reachesBelowSupport(const io::Cloud& cloud, const std::vector<int>& part, 
       if ((p - prev).norm() > std::max(tolerance, 6.0f * io::kinectAxialSigma(prev.z())) ||
           p.z() < prev.z() - kNearerStep)
         break;
-      if (plane.head<3>().dot(p) + plane[3] < -kBelowTable) {
+      const float height = plane.head<3>().dot(p) + plane[3];
+      on_plane = std::abs(height) < kOnPlane ? on_plane + 1 : 0;
+      if (on_plane >= kLevelSteps) break;
+      if (height < -kBelowTable) {
         ++below;
         break;
       }

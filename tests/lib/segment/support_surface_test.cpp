@@ -92,6 +92,28 @@ TEST(SupportSurface, AWallBehindTheTableGoesOnBelowItsTopAndABoxOnItDoesNot) {
   EXPECT_EQ(reachesBelowSupport(s.cloud, s.wall, s.plane, 0.02f, 1), 0.0f);
 }
 
+// One image column seen steeply from above: an object's foot 1 cm above the table, then 25 pixels
+// of table top, each a millimetre farther, then the table's edge face going down 3 cm. No step comes
+// nearer, but the walk ends on the table: the object does not go on below it.
+TEST(SupportSurface, AnObjectNearTheTablesEdgeEndsOnTheTableTopSeenSteeply) {
+  io::Cloud column;
+  column.width = 1;
+  column.height = 40;
+  column.resize(40);
+  const Eigen::Vector4f plane(0, -1, 0, 0.5f);  // y = 0.5 m, towards the camera
+  for (int v = 0; v < 40; ++v) {
+    auto& q = column[static_cast<std::size_t>(v)];
+    q.x = 0;
+    if (v == 0) q.y = 0.49f, q.z = 0.7f;
+    else if (v <= 25) q.y = 0.5f, q.z = 0.7f + 0.001f * v;
+    else q.y = 0.5f + 0.002f * (v - 25), q.z = 0.725f;
+  }
+  EXPECT_EQ(reachesBelowSupport(column, {0}, plane, 0.02f, 40), 0.0f);
+  // With 5 pixels of table top, the walk goes on down the edge's face.
+  for (int v = 6; v < 40; ++v) column[static_cast<std::size_t>(v)].y = 0.5f + 0.002f * (v - 5), column[static_cast<std::size_t>(v)].z = 0.705f;
+  EXPECT_EQ(reachesBelowSupport(column, {0}, plane, 0.02f, 40), 1.0f);
+}
+
 TEST(SupportSurface, AWallFlushWithTheTableShowsNothingBelowIt) {
   // 5 mm behind the back edge the table hides the wall below its top: nothing says it is behind.
   const WallScene s = renderWallScene(0.805f);
