@@ -121,8 +121,7 @@ Segmentation segmentOrganized(const io::Cloud& cloud, const SegmentOptions& opt,
   clearPlaneBand(cloud, opt, floor.coefficients, keep);
   Segmentation above = segmentOnSupport(cloud, opt, work, std::move(keep));
   // Only an up-facing plane: where none is left, removeSupport takes the largest wall.
-  const float up_cos = std::cos(opt.max_support_tilt_deg * static_cast<float>(M_PI) / 180.0f);
-  if (above.objects.empty() || !above.support || -above.support->coefficients[1] < up_cos ||
+  if (above.objects.empty() || !above.support || !facesUp(above.support->coefficients, opt) ||
       heightOfPlaneAbove(above.support->coefficients, floor.coefficients) <= opt.minHeight("organized"))
     return seg;
   above.planes.push_back(floor);

@@ -219,6 +219,10 @@ std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector
   return out;
 }
 
+bool facesUp(const Eigen::Vector4f& plane, const SegmentOptions& opt) {
+  return -plane[1] >= std::cos(opt.max_support_tilt_deg * static_cast<float>(M_PI) / 180.0f);
+}
+
 void clearPlaneBand(const io::Cloud& cloud, const SegmentOptions& opt, const Eigen::Vector4f& plane,
                     std::vector<char>& keep) {
   PlaneFitOptions po;
@@ -241,7 +245,6 @@ std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptio
   po.min_inliers = static_cast<std::size_t>(
       std::max(3, opt.min_plane_inliers / (kPlaneGridStep * kPlaneGridStep)));
   std::vector<PlaneModel> walls;
-  const float up_cos = std::cos(opt.max_support_tilt_deg * static_cast<float>(M_PI) / 180.0f);
   // The seeds follow the attempts, so that a scene without a wall draws what it always drew.
   for (int k = 0; static_cast<int>(planes.size()) < opt.max_planes && k < opt.max_planes + kMaxWalls; ++k) {
     std::vector<int> candidates;
@@ -252,7 +255,7 @@ std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptio
     const auto plane = fitPlane(cloud, candidates, po, nullptr);
     if (!plane) break;
     // The coefficients face the camera (points above the plane are on the camera's side).
-    const bool wall = -(*plane)[1] < up_cos;
+    const bool wall = !facesUp(*plane, opt);
     const bool support = !wall && planes.empty();
     // Full-resolution inliers of the refined plane are removed.
     std::size_t inliers = 0;

@@ -31,6 +31,10 @@ struct SupportOutline {
 std::vector<PlaneModel> removeSupport(const io::Cloud& cloud, const SegmentOptions& opt, std::vector<char>& keep,
                                       SupportOutline* outline = nullptr);
 
+// Whether `plane` (its coefficients facing the camera) faces up in the image within
+// opt.max_support_tilt_deg: a support, where a plane beyond that tilt is a wall.
+bool facesUp(const Eigen::Vector4f& plane, const SegmentOptions& opt);
+
 // Clears from `keep` every pixel within the organised path's inlier band of `plane` (as
 // removeSupport removes a plane's inliers).
 void clearPlaneBand(const io::Cloud& cloud, const SegmentOptions& opt, const Eigen::Vector4f& plane,
@@ -54,9 +58,9 @@ std::vector<std::vector<int>> partsOnSupport(const io::Cloud& cloud, std::vector
 
 // The share of `part`'s image columns in which its surface, followed down the image from its lowest
 // pixel (each pixel within the link tolerance of the one above it and no nearer the camera, as
-// down a wall seen from above; the table top, coming nearer, stops it), reaches 2 cm below
-// `plane` within `max_steps` pixels (a hole or a depth jump ends the walk). 0 for an object standing
-// on a table: under its foot is the table top.
+// down a wall seen from above; the table top stops it, coming nearer or running on its plane),
+// reaches 2 cm below `plane` within `max_steps` pixels (a hole or a depth jump ends the walk). 0 for
+// an object standing on a table: under its foot is the table top.
 float reachesBelowSupport(const io::Cloud& cloud, const std::vector<int>& part, const Eigen::Vector4f& plane,
                           float tolerance, int max_steps);
 
